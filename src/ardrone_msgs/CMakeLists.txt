@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.10)
+project(ardrone_msgs)
+
+find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation std_msgs)
+
+add_message_files(
+  FILES
+  FeatureCells.msg
+  FrameFeatures.msg
+  LocalizationResult.msg
+  Navdata.msg
+)
+
+add_service_files(
+  FILES
+  CamSelect.srv
+  FlightAnim.srv
+  LedAnim.srv
+  LoadMap.srv
+  SaveMap.srv
+  SetMapping.srv
+  SetPose.srv
+)
+
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
+
+catkin_package(CATKIN_DEPENDS geometry_msgs message_runtime std_msgs)

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>ardrone_msgs</name>
+  <version>0.1.0</version>
+  <description>Messages and services shared by the AR.Drone localization suite (no code).</description>
+  <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>message_runtime</exec_depend>
+</package>
