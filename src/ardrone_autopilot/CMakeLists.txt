@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.10)
+project(ardrone_autopilot)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  ardrone_msgs
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  nav_msgs
+  roscpp
+  std_msgs
+)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs nav_msgs roscpp std_msgs
+  DEPENDS EIGEN3 YAML_CPP
+)
+
+set(OUR_WARNINGS -Wall -Wextra -Werror)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+
+# ROS-free core: flight files, maneuver player, velocity controller, waypoint follower.
+add_library(${PROJECT_NAME}_core
+  src/autopilot_config.cpp
+  src/command.cpp
+  src/flight_plan.cpp
+  src/maneuver_player.cpp
+  src/velocity_controller.cpp
+  src/waypoint_follower.cpp
+)
+target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # The suite's shipped YAML lives at the workspace root (config/).
+  get_filename_component(SUITE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+  catkin_add_gtest(test_autopilot_core
+    test/unit/flight_plan_test.cpp
+    test/unit/maneuver_player_test.cpp
+    test/unit/velocity_controller_test.cpp
+    test/unit/waypoint_follower_test.cpp
+    test/unit/config_files_test.cpp
+    test/unit/test_main.cpp
+  )
+  target_link_libraries(test_autopilot_core ${PROJECT_NAME}_core)
+  target_compile_options(test_autopilot_core PRIVATE ${OUR_WARNINGS})
+  target_compile_definitions(test_autopilot_core PRIVATE SUITE_CONFIG_DIR="${SUITE_ROOT}/config")
+
+endif()
