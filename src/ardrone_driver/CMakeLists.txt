@@ -15,6 +15,7 @@ catkin_package(
 # ROS-free protocol library: no catkin include directories on purpose.
 add_library(${PROJECT_NAME}_core
   src/at_commands.cpp
+  src/navdata.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
@@ -34,4 +35,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(at_commands_test test/unit/at_commands_test.cpp)
   target_link_libraries(at_commands_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(at_commands_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+
+  catkin_add_gtest(navdata_test test/unit/navdata_test.cpp)
+  target_link_libraries(navdata_test ${PROJECT_NAME}_core gtest_main)
+  target_compile_options(navdata_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(navdata_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 endif()
