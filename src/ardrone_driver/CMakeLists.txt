@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(ARDRONE_DRIVER_WARNINGS -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -16,8 +18,11 @@ catkin_package(
 add_library(${PROJECT_NAME}_core
   src/at_commands.cpp
   src/navdata.cpp
+  src/pave.cpp
+  src/video_decoder.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_core PRIVATE PkgConfig::LIBAV)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
 install(TARGETS ${PROJECT_NAME}_core
@@ -40,4 +45,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(navdata_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(navdata_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(navdata_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+
+  catkin_add_gtest(pave_video_test test/unit/pave_video_test.cpp)
+  target_link_libraries(pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
+  target_compile_options(pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 endif()
