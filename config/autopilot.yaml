@@ -40,12 +40,14 @@ follower:
 
 # Velocity-tracking controller. cmd_vel's linear.x/y are tilt set-points (fractions of the
 # drone's euler_angle_max), so the controller inverts eq. 18 (v = 0.2967 s theta_max) as a
-# feed-forward and adds a PI on the velocity error, in the drone's heading frame.
+# feed-forward and adds a PI on the velocity error, in the drone's heading frame:
+# tilt = (v_des + velocity_kp e + velocity_ki integral(e)) / speed_per_tilt_mps, e = v_des - v.
 controller:
-  speed_per_tilt_mps: 3.56    # steady speed per unit tilt, m/s: 0.2967 * euler_angle_max (12 deg); default 3.56
-  velocity_kp: 0.15           # tilt per m/s of velocity error; default 0.15
-  velocity_ki: 0.1            # tilt per m of integrated velocity error; default 0.1
-  integral_limit: 0.05        # cap on the integral's share of the tilt; default 0.05
+  speed_per_tilt_mps: 8.901   # steady speed per unit tilt, m/s: 0.2967 * euler_angle_max in deg; 30 deg
+                              # (the paper, the simulator) gives 8.901; a drone set to 12 deg needs 3.56; default 8.901
+  velocity_kp: 1.0            # extra velocity set-point per m/s of velocity error (dimensionless); default 1.0
+  velocity_ki: 0.5            # extra velocity set-point per m of integrated velocity error, 1/s; default 0.5
+  integral_limit_mps: 0.3     # cap on the integral term, m/s; default 0.3
   max_tilt: 0.25              # |tilt| limit, fraction of euler_angle_max (0..1]; default 0.25
   position_kp: 1.2            # correcting velocity per m of cross-track / hold error, 1/s; default 1.2
   max_correction_mps: 0.4     # cap on the correcting velocity, m/s; default 0.4

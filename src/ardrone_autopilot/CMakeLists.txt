@@ -18,7 +18,7 @@ find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs nav_msgs roscpp std_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
@@ -40,11 +40,26 @@ add_library(${PROJECT_NAME}_core
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS layer: conversions, parameter reader, the node wrapper.
+add_library(${PROJECT_NAME}_ros
+  src/ros/autopilot_node.cpp
+  src/ros/conversions.cpp
+  src/ros/param_reader.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OUR_WARNINGS})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(autopilot_node src/nodes/autopilot_node.cpp)
+target_link_libraries(autopilot_node ${PROJECT_NAME}_ros)
+target_compile_options(autopilot_node PRIVATE ${OUR_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+install(TARGETS autopilot_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -63,4 +78,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_autopilot_core PRIVATE ${OUR_WARNINGS})
   target_compile_definitions(test_autopilot_core PRIVATE SUITE_CONFIG_DIR="${SUITE_ROOT}/config")
 
+  # ROS conversions (no roscore needed).
+  catkin_add_gtest(test_autopilot_ros test/unit/conversions_test.cpp test/unit/test_main.cpp)
+  target_link_libraries(test_autopilot_ros ${PROJECT_NAME}_ros)
+  target_compile_options(test_autopilot_ros PRIVATE ${OUR_WARNINGS})
 endif()

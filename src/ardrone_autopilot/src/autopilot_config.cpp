@@ -117,7 +117,7 @@ std::vector<ParamSpec> paramTable(AutopilotConfig* c)
       {"controller/speed_per_tilt_mps", false, &c->controller.speed_per_tilt_mps},
       {"controller/velocity_kp", false, &c->controller.velocity_kp},
       {"controller/velocity_ki", false, &c->controller.velocity_ki},
-      {"controller/integral_limit", false, &c->controller.integral_limit},
+      {"controller/integral_limit_mps", false, &c->controller.integral_limit_mps},
       {"controller/max_tilt", false, &c->controller.max_tilt},
       {"controller/position_kp", false, &c->controller.position_kp},
       {"controller/max_correction_mps", false, &c->controller.max_correction_mps},

@@ -49,7 +49,7 @@ void ControllerParams::validate() const
   requirePositive(speed_per_tilt_mps, "speed_per_tilt_mps");
   requireNonNegative(velocity_kp, "velocity_kp");
   requireNonNegative(velocity_ki, "velocity_ki");
-  requireNonNegative(integral_limit, "integral_limit");
+  requireNonNegative(integral_limit_mps, "integral_limit_mps");
   requireFraction(max_tilt, "max_tilt");
   requireNonNegative(position_kp, "position_kp");
   requireNonNegative(max_correction_mps, "max_correction_mps");
@@ -95,12 +95,12 @@ DriveCommand VelocityController::compute(const Eigen::Vector2d& v_des_map_mps, d
   if (dt_s > 0.0 && std::isfinite(dt_s) && params_.velocity_ki > 0.0)
   {
     integral_ += error * dt_s;
-    const double cap = params_.integral_limit / params_.velocity_ki;
+    const double cap = params_.integral_limit_mps / params_.velocity_ki;
     integral_.x() = clampAbs(integral_.x(), cap);
     integral_.y() = clampAbs(integral_.y(), cap);
   }
   const Eigen::Vector2d tilt =
-      v_des / params_.speed_per_tilt_mps + params_.velocity_kp * error + params_.velocity_ki * integral_;
+      (v_des + params_.velocity_kp * error + params_.velocity_ki * integral_) / params_.speed_per_tilt_mps;
 
   DriveCommand cmd;
   cmd.hover = false;

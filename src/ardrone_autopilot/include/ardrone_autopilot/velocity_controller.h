@@ -21,14 +21,15 @@ struct DroneState
 
 // Gains of the velocity-tracking controller. The AR.Drone's roll/pitch signals are tilt
 // set-points; at a constant tilt s the drone settles at v = speed_per_tilt_mps * s (the paper's
-// eq. 18, v = 0.2967 * s * theta_max, with theta_max = euler_angle_max in degrees).
+// eq. 18, v = 0.2967 * s * theta_max, theta_max = euler_angle_max in degrees). The gains are in
+// velocity units, so they do not change with euler_angle_max.
 struct ControllerParams
 {
-  double speed_per_tilt_mps = 3.56;   // eq. 18 with the default euler_angle_max of 12 deg
-  double velocity_kp = 0.15;          // tilt fraction per m/s of velocity error
-  double velocity_ki = 0.1;           // tilt fraction per m of integrated velocity error
-  double integral_limit = 0.05;       // cap on |velocity_ki * integral|, tilt fraction
-  double max_tilt = 0.25;             // |tilt_forward|, |tilt_left| limit, fraction
+  double speed_per_tilt_mps = 8.901;  // eq. 18 with theta_max = 30 deg (the paper's and the simulator's)
+  double velocity_kp = 1.0;           // extra velocity set-point per m/s of velocity error (1)
+  double velocity_ki = 0.5;           // extra velocity set-point per m of integrated velocity error (1/s)
+  double integral_limit_mps = 0.3;    // cap on |velocity_ki * integral|, m/s
+  double max_tilt = 0.25;             // |tilt_forward|, |tilt_left| limit, fraction of euler_angle_max
   double position_kp = 1.2;           // 1/s: correcting velocity per m of position error
   double max_correction_mps = 0.4;    // cap on the correcting velocity
   double altitude_kp = 1.5;           // 1/s: climb rate per m of altitude error
@@ -41,9 +42,10 @@ struct ControllerParams
   void validate() const;
 };
 
-// Tracks a horizontal velocity set-point (map frame) with feed-forward (eq. 18 inverted) plus a
-// PI on the velocity error, in the heading frame where the drone's tilt acts; altitude and
-// heading are proportional loops on climb rate and yaw rate. Never returns a hover command.
+// Tracks a horizontal velocity set-point v_des (map frame) in the heading frame, where the
+// drone's tilt acts: tilt = (v_des + kp (v_des - v) + ki integral(v_des - v)) / speed_per_tilt,
+// i.e. eq. 18 inverted as feed-forward plus a PI on the velocity error. Altitude and heading are
+// proportional loops on climb rate and yaw rate. Never returns a hover command.
 class VelocityController
 {
 public:

@@ -24,8 +24,8 @@ namespace test
 class TestDrone
 {
 public:
-  double speed_per_tilt_mps = 3.2;  // deliberately not the controller's 3.56
-  double tau_s = 0.8;
+  double speed_per_tilt_mps = 8.0;  // deliberately not the controller's 8.9
+  double tau_s = 0.6;
   double vz_max_mps = 0.7;
   double yaw_rate_max_rad_s = 1.745;
   double takeoff_rate_mps = 0.5;

@@ -50,7 +50,7 @@ TEST(VelocityController, ActsInTheHeadingFrame)
 
 TEST(VelocityController, ConvergesOnAMismatchedFirstOrderDrone)
 {
-  // The test drone's gain is 3.2 m/s per unit tilt, the controller assumes 3.56: the integral
+  // The test drone's gain is 8.0 m/s per unit tilt, the controller assumes 8.9: the integral
   // must remove the resulting steady-state error.
   ControllerParams p;
   VelocityController c(p);
