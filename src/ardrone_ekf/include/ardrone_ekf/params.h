@@ -1,0 +1,186 @@
+#ifndef ARDRONE_EKF_PARAMS_H
+#define ARDRONE_EKF_PARAMS_H
+
+#include <array>
+#include <string>
+
+namespace ardrone_ekf
+{
+// Parameters of the filter core (state of eq. 2, prediction of eq. 3, measurement models, gates,
+// history). Every field is also a key of config/ekf.yaml with the same name; forEachParam() lists them.
+// Noise "densities" are the square roots of white-noise power spectral densities.
+struct EkfParams
+{
+  // Initial pose of base_link in map: x_m, y_m, z_m, yaw_rad (required key; the simulator launch
+  // passes the true take-off pose so that map coincides with the world frame).
+  std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};
+  double initial_sigma_xy_m = 0.01;
+  double initial_sigma_z_m = 0.01;
+  double initial_sigma_velocity_mps = 0.05;
+  double initial_sigma_accel_mps2 = 0.5;
+  double initial_sigma_tilt_rad = 0.05;
+  double initial_sigma_yaw_rad = 0.01;
+  // Standard deviation of the surface height under the drone at start (the floor, z = 0 of map).
+  double initial_sigma_surface_m = 0.005;
+
+  // Process noise. Position/velocity/acceleration follow eq. 3 driven by white jerk (m/s^3/sqrt(Hz)).
+  // The accelerometer is unreliable (paper, 3.2): acceleration is left loose by a large jerk noise,
+  // and the accelerometer measurement gets a large variance (accel_sigma_mps2).
+  double jerk_noise_xy_mps3 = 4.0;
+  double jerk_noise_z_mps3 = 4.0;
+  // Attitude is propagated with the gyro rate; this is the gyro white-noise density (rad/s/sqrt(Hz)).
+  double gyro_noise_radps = 0.02;
+  // Random walk of the offset between the onboard yaw and the map yaw (rad/sqrt(s)): onboard yaw drift.
+  double yaw_offset_drift_radps = 0.002;
+  // Random walk of the surface height under the drone (m/sqrt(s)): an uneven floor.
+  double surface_drift_mps = 0.0005;
+
+  // Measurement standard deviations used when a message carries no usable covariance
+  // (all zeros, or -1 in element 0). A variance at or above unused_variance is "not measured".
+  double velocity_sigma_mps = 0.05;
+  double tilt_sigma_rad = 0.01;
+  double imu_yaw_sigma_rad = 0.01;
+  double accel_sigma_mps2 = 1.5;
+  double sonar_sigma_m = 0.02;
+  double pose_sigma_xy_m = 0.05;
+  double pose_sigma_yaw_rad = 0.03;
+  double unused_variance = 1.0e3;
+
+  // Which measurements are fused.
+  bool fuse_tilt = true;        // onboard roll and pitch
+  bool fuse_imu_yaw = true;     // onboard yaw (through the yaw-offset state)
+  bool fuse_accel = true;       // accelerometer, with the large variance above
+  bool fuse_velocity_z = true;  // vertical component of /ardrone/velocity
+  bool fuse_pose = true;        // absolute fixes (/localizer/pose); false = dead reckoning only
+  // Frame of the velocity measurement: "heading" (horizontal body frame: x forward, y left, rotated by
+  // yaw only, as the AR.Drone reports it) or "body" (base_link, rotated by the full attitude).
+  std::string velocity_frame = "heading";
+
+  // Mahalanobis gates, in sigmas: a measurement with innovation' S^-1 innovation > gate^2 is rejected.
+  double gate_velocity_sigma = 6.0;
+  double gate_attitude_sigma = 6.0;
+  double gate_accel_sigma = 6.0;
+  double gate_sonar_sigma = 5.0;
+  double gate_pose_sigma = 5.0;
+  // A sensor input (imu, accel, velocity, sonar) rejected continuously for this long means the filter,
+  // not the sensor, is off: its measurements are then fused without the gate until one passes it (s).
+  // Fixes never bypass their gate.
+  double gate_recovery_s = 0.5;
+
+  // Sonar. A sonar innovation beyond its gate and at least sonar_step_min_m is a change of the surface
+  // under the drone (a box), not of altitude: the surface-height state steps instead of z.
+  double sonar_step_min_m = 0.08;
+  // After a step, snap the surface back to the floor (z = 0 of map) when the reading agrees with it.
+  bool sonar_floor_snap = true;
+  // Sonar mount in base_link (fallback when tf has no base_link -> sonar frame): translation and
+  // rotation (quaternion x y z w); the beam runs along +x of the sonar frame (sensor_msgs/Range).
+  std::array<double, 3> sonar_mount_xyz_m{{0.0, 0.0, -0.03}};
+  std::array<double, 4> sonar_mount_xyzw{{0.0, 0.7071067811865476, 0.0, 0.7071067811865476}};
+  // Readings whose beam is tilted further than this from the vertical are dropped.
+  double sonar_max_tilt_rad = 0.6;
+
+  // History kept for late measurements (state, covariance and measurements), seconds.
+  double history_length_s = 2.0;
+  // A sensor stamp earlier than the newest by more than history_length_s resets the filter.
+  bool reset_on_time_jump = true;
+  // A gap between measurements longer than this is not predicted through: the filter coasts
+  // (velocity and acceleration reset to zero with their initial uncertainty, position inflated).
+  double max_gap_s = 1.0;
+  double gravity_mps2 = 9.80665;
+
+  // Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+// Parameters of the ROS node (no ROS types: the config test validates them without a roscore).
+struct NodeParams
+{
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  // Odometry and tf are published after every velocity message when 0, else at this rate (Hz).
+  double publish_rate_hz = 0.0;
+  bool publish_tf = true;
+  // false = do not subscribe to /localizer/pose (dead reckoning only).
+  bool localization = true;
+  // An input silent for longer than this is reported stale on /diagnostics (s).
+  double sensor_timeout_s = 0.5;
+  // Fixes are occasional: no fix for this long is reported as a warning (s).
+  double pose_timeout_s = 5.0;
+  // How long to retry the tf lookup of the sonar mount before settling on the fallback (s).
+  double sonar_tf_wait_s = 2.0;
+
+  void validate() const;
+};
+
+// Calls visitor(key, field) for every field, with the YAML / ROS parameter key as the name.
+template <class Visitor>
+void forEachParam(EkfParams& p, Visitor&& v)
+{
+  v("initial_pose", p.initial_pose);
+  v("initial_sigma_xy_m", p.initial_sigma_xy_m);
+  v("initial_sigma_z_m", p.initial_sigma_z_m);
+  v("initial_sigma_velocity_mps", p.initial_sigma_velocity_mps);
+  v("initial_sigma_accel_mps2", p.initial_sigma_accel_mps2);
+  v("initial_sigma_tilt_rad", p.initial_sigma_tilt_rad);
+  v("initial_sigma_yaw_rad", p.initial_sigma_yaw_rad);
+  v("initial_sigma_surface_m", p.initial_sigma_surface_m);
+  v("jerk_noise_xy_mps3", p.jerk_noise_xy_mps3);
+  v("jerk_noise_z_mps3", p.jerk_noise_z_mps3);
+  v("gyro_noise_radps", p.gyro_noise_radps);
+  v("yaw_offset_drift_radps", p.yaw_offset_drift_radps);
+  v("surface_drift_mps", p.surface_drift_mps);
+  v("velocity_sigma_mps", p.velocity_sigma_mps);
+  v("tilt_sigma_rad", p.tilt_sigma_rad);
+  v("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad);
+  v("accel_sigma_mps2", p.accel_sigma_mps2);
+  v("sonar_sigma_m", p.sonar_sigma_m);
+  v("pose_sigma_xy_m", p.pose_sigma_xy_m);
+  v("pose_sigma_yaw_rad", p.pose_sigma_yaw_rad);
+  v("unused_variance", p.unused_variance);
+  v("fuse_tilt", p.fuse_tilt);
+  v("fuse_imu_yaw", p.fuse_imu_yaw);
+  v("fuse_accel", p.fuse_accel);
+  v("fuse_velocity_z", p.fuse_velocity_z);
+  v("fuse_pose", p.fuse_pose);
+  v("velocity_frame", p.velocity_frame);
+  v("gate_velocity_sigma", p.gate_velocity_sigma);
+  v("gate_attitude_sigma", p.gate_attitude_sigma);
+  v("gate_accel_sigma", p.gate_accel_sigma);
+  v("gate_sonar_sigma", p.gate_sonar_sigma);
+  v("gate_pose_sigma", p.gate_pose_sigma);
+  v("gate_recovery_s", p.gate_recovery_s);
+  v("sonar_step_min_m", p.sonar_step_min_m);
+  v("sonar_floor_snap", p.sonar_floor_snap);
+  v("sonar_mount_xyz_m", p.sonar_mount_xyz_m);
+  v("sonar_mount_xyzw", p.sonar_mount_xyzw);
+  v("sonar_max_tilt_rad", p.sonar_max_tilt_rad);
+  v("history_length_s", p.history_length_s);
+  v("reset_on_time_jump", p.reset_on_time_jump);
+  v("max_gap_s", p.max_gap_s);
+  v("gravity_mps2", p.gravity_mps2);
+}
+
+template <class Visitor>
+void forEachParam(NodeParams& p, Visitor&& v)
+{
+  v("map_frame", p.map_frame);
+  v("odom_frame", p.odom_frame);
+  v("base_frame", p.base_frame);
+  v("publish_rate_hz", p.publish_rate_hz);
+  v("publish_tf", p.publish_tf);
+  v("localization", p.localization);
+  v("sensor_timeout_s", p.sensor_timeout_s);
+  v("pose_timeout_s", p.pose_timeout_s);
+  v("sonar_tf_wait_s", p.sonar_tf_wait_s);
+}
+
+// Keys that must be present in a configuration (no safe default).
+inline bool isRequiredKey(const std::string& key)
+{
+  return key == "initial_pose";
+}
+
+}  // namespace ardrone_ekf
+
+#endif  // ARDRONE_EKF_PARAMS_H

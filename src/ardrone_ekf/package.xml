@@ -1,0 +1,21 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>ardrone_ekf</name>
+  <version>0.1.0</version>
+  <description>
+    The AR.Drone pose EKF of Dijkshoorn and Visser (2011), section 3.2: state x = [p v a q] (eq. 2)
+    plus the onboard-yaw offset and the surface height under the drone, prediction by eq. 3,
+    body-velocity, attitude, sonar, accelerometer and absolute-fix updates with Mahalanobis gates,
+    late fixes applied at their stamp by replaying a bounded history, and REP-105 frames
+    (map -> odom -> base_link). This revision: the ROS-free core (ardrone_ekf_core).
+  </description>
+  <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+
+  <test_depend>gtest</test_depend>
+</package>

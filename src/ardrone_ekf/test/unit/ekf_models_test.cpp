@@ -1,0 +1,353 @@
+// Unit tests of the filter mathematics: angles, prediction (eq. 3), each measurement model, covariance
+// handling. Exact answers are derived by hand in the comments.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ardrone_ekf/ekf.h"
+
+namespace ardrone_ekf
+{
+namespace
+{
+Eigen::Quaterniond quat(double roll, double pitch, double yaw)
+{
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+}
+
+EkfParams baseParams()
+{
+  EkfParams p;
+  p.initial_pose = {{1.0, 2.0, 0.8, 0.3}};
+  return p;
+}
+
+ImuMeasurement imuAt(double t, double roll, double pitch, double yaw)
+{
+  ImuMeasurement m;
+  m.stamp_s = t;
+  m.orientation = quat(roll, pitch, yaw);
+  m.orientation_cov = Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal();
+  return m;
+}
+}  // namespace
+
+TEST(Angles, WrapToHalfOpenInterval)
+{
+  EXPECT_NEAR(wrapAngle(3.0 * M_PI), M_PI, 1e-12);
+  EXPECT_NEAR(wrapAngle(-M_PI), M_PI, 1e-12);
+  EXPECT_NEAR(wrapAngle(M_PI), M_PI, 1e-12);
+  EXPECT_NEAR(wrapAngle(-3.0 * M_PI / 2.0), M_PI / 2.0, 1e-12);
+  EXPECT_NEAR(wrapAngle(0.25), 0.25, 1e-15);
+  EXPECT_NEAR(wrapAngle(2.0 * M_PI + 0.1), 0.1, 1e-12);
+}
+
+TEST(Angles, RotationMatchesEigenAndDerivativesMatchFiniteDifferences)
+{
+  const double r = 0.3, p = -0.2, y = 2.9;
+  const Eigen::Matrix3d R = rotationFromRpy(r, p, y);
+  EXPECT_TRUE(R.isApprox(quat(r, p, y).toRotationMatrix(), 1e-12));
+  Eigen::Matrix3d dr, dp, dy;
+  rotationDerivatives(r, p, y, &dr, &dp, &dy);
+  const double h = 1e-6;
+  EXPECT_TRUE(dr.isApprox((rotationFromRpy(r + h, p, y) - rotationFromRpy(r - h, p, y)) / (2 * h), 1e-8));
+  EXPECT_TRUE(dp.isApprox((rotationFromRpy(r, p + h, y) - rotationFromRpy(r, p - h, y)) / (2 * h), 1e-8));
+  EXPECT_TRUE(dy.isApprox((rotationFromRpy(r, p, y + h) - rotationFromRpy(r, p, y - h)) / (2 * h), 1e-8));
+  const Eigen::Vector3d rpy = rpyFromQuaternion(quat(r, p, y));
+  EXPECT_NEAR(rpy(0), r, 1e-12);
+  EXPECT_NEAR(rpy(1), p, 1e-12);
+  EXPECT_NEAR(rpy(2), y, 1e-12);
+}
+
+TEST(Predict, ConstantAccelerationFollowsEquation3Exactly)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(10.0);
+  s.x.segment<3>(kVx) << 0.5, -0.2, 0.1;
+  s.x.segment<3>(kAx) << 0.3, 0.4, -0.1;
+  const Eigen::Vector3d p0 = s.position(), v0 = s.velocity(), a0 = s.x.segment<3>(kAx);
+  ASSERT_FALSE(ekf.predict(s, 10.4));
+  const double dt = 0.4;
+  EXPECT_TRUE(s.position().isApprox(p0 + v0 * dt + 0.5 * a0 * dt * dt, 1e-14));
+  EXPECT_TRUE(s.velocity().isApprox(v0 + a0 * dt, 1e-14));
+  EXPECT_DOUBLE_EQ(s.stamp_s, 10.4);
+  // The covariance stays symmetric positive definite and grows.
+  EXPECT_LT((s.P - s.P.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(Eigen::LLT<StateMatrix>(s.P).info(), Eigen::Success);
+  EXPECT_GT(s.P(kPx, kPx), ekf.initialState(0).P(kPx, kPx));
+}
+
+TEST(Predict, GyroRotatesAttitudeAndWrapsYaw)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  s.x(kYaw) = M_PI - 0.05;
+  s.gyro_radps << 0.0, 0.0, 1.0;  // level: yaw rate = gyro z
+  ekf.predict(s, 0.1);
+  EXPECT_NEAR(s.x(kYaw), -M_PI + 0.05, 1e-12);
+}
+
+TEST(Predict, LongGapCoastsInsteadOfExtrapolating)
+{
+  EkfParams params = baseParams();
+  params.max_gap_s = 1.0;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  s.x(kVx) = 1.0;
+  EXPECT_TRUE(ekf.predict(s, 1e6));
+  EXPECT_DOUBLE_EQ(s.x(kPx), 1.0);
+  EXPECT_DOUBLE_EQ(s.x(kVx), 0.0);
+  EXPECT_TRUE(s.P.allFinite());
+  EXPECT_GT(s.P(kPx, kPx), 1.0);
+}
+
+TEST(Velocity, HeadingFrameIsRotatedByYaw)
+{
+  // Yaw 0.3 rad: a heading-frame velocity (1, 0) is (cos 0.3, sin 0.3) in map.
+  EkfParams params = baseParams();
+  params.initial_sigma_velocity_mps = 1.0;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  VelocityMeasurement m;
+  m.velocity_mps << 1.0, 0.0, 0.0;
+  m.cov = Eigen::Matrix3d::Identity() * 1e-8;
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_NEAR(s.x(kVx), std::cos(0.3), 1e-4);
+  EXPECT_NEAR(s.x(kVy), std::sin(0.3), 1e-4);
+  EXPECT_NEAR(s.x(kVz), 0.0, 1e-6);
+}
+
+TEST(Velocity, BodyFrameIsRotatedByTheFullAttitude)
+{
+  // Pitch 0.2 (nose down with REP-103 pitch > 0): body x forward (1, 0, 0) is (cos 0.2, 0, -sin 0.2) in map.
+  EkfParams params = baseParams();
+  params.initial_pose = {{0.0, 0.0, 1.0, 0.0}};
+  params.velocity_frame = "body";
+  params.initial_sigma_velocity_mps = 1.0;
+  params.initial_sigma_tilt_rad = 1e-4;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  s.x(kPitch) = 0.2;
+  VelocityMeasurement m;
+  m.velocity_mps << 1.0, 0.0, 0.0;
+  m.cov = Eigen::Matrix3d::Identity() * 1e-8;
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_NEAR(s.x(kVx), std::cos(0.2), 1e-3);
+  EXPECT_NEAR(s.x(kVz), -std::sin(0.2), 1e-3);
+}
+
+TEST(Velocity, UnknownCovarianceUsesConfiguredSigma)
+{
+  EkfParams params = baseParams();
+  params.velocity_sigma_mps = 0.1;
+  Ekf ekf(params);
+  VelocityMeasurement unknown;
+  unknown.velocity_mps << 0.2, 0.0, 0.0;
+  VelocityMeasurement minus_one = unknown;
+  minus_one.cov(0, 0) = -1.0;
+  VelocityMeasurement explicit_cov = unknown;
+  explicit_cov.cov = Eigen::Matrix3d::Identity() * 0.01;
+  FilterState a = ekf.initialState(0.0), b = a, c = a;
+  ASSERT_EQ(ekf.update(a, unknown).outcome, Outcome::kApplied);
+  ASSERT_EQ(ekf.update(b, minus_one).outcome, Outcome::kApplied);
+  ASSERT_EQ(ekf.update(c, explicit_cov).outcome, Outcome::kApplied);
+  EXPECT_TRUE(a.x.isApprox(c.x, 1e-12));
+  EXPECT_TRUE(a.P.isApprox(c.P, 1e-12));
+  EXPECT_TRUE(b.P.isApprox(c.P, 1e-12));
+}
+
+TEST(Velocity, NanAndBadCovarianceAreRefusedWithAReason)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  const FilterState before = s;
+  VelocityMeasurement nan;
+  nan.velocity_mps << std::nan(""), 0.0, 0.0;
+  UpdateResult r = ekf.update(s, nan);
+  EXPECT_EQ(r.outcome, Outcome::kInvalid);
+  EXPECT_NE(r.message.find("NaN"), std::string::npos) << r.message;
+
+  VelocityMeasurement not_pd;
+  not_pd.cov << 0.01, 0.02, 0.0, 0.02, 0.01, 0.0, 0.0, 0.0, 0.01;  // eigenvalue -0.01
+  r = ekf.update(s, not_pd);
+  EXPECT_EQ(r.outcome, Outcome::kInvalid);
+  EXPECT_NE(r.message.find("positive definite"), std::string::npos) << r.message;
+
+  VelocityMeasurement negative;
+  negative.cov = Eigen::Matrix3d::Identity() * 0.01;
+  negative.cov(1, 1) = -0.01;
+  r = ekf.update(s, negative);
+  EXPECT_EQ(r.outcome, Outcome::kInvalid);
+  EXPECT_NE(r.message.find("negative variance"), std::string::npos) << r.message;
+  EXPECT_EQ(s.x, before.x);
+  EXPECT_EQ(s.P, before.P);
+}
+
+TEST(Imu, FirstOnboardYawDefinesTheOffsetThenTiltIsFused)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  // Onboard yaw = map yaw (0.3) + an arbitrary origin of 2.0 rad.
+  ImuMeasurement m = imuAt(0.0, 0.05, -0.04, 2.3);
+  const UpdateResult r = ekf.update(s, m);
+  ASSERT_EQ(r.outcome, Outcome::kApplied);
+  EXPECT_TRUE(s.yaw_offset_initialized);
+  EXPECT_NEAR(s.x(kYawOffset), 2.0, 1e-9);
+  EXPECT_NEAR(s.x(kYaw), 0.3, 1e-9);
+  EXPECT_NEAR(s.x(kRoll), 0.05, 1e-3);
+  EXPECT_NEAR(s.x(kPitch), -0.04, 1e-3);
+  // 0.1 s later the onboard yaw has turned by 0.01: the gyro noise (0.02^2 * 0.1 rad^2) makes that a turn
+  // of the drone, not of the onboard origin (drift 0.002^2 * 0.1 rad^2): the map yaw takes 94% of it.
+  ekf.predict(s, 0.1);
+  ASSERT_EQ(ekf.update(s, imuAt(0.1, 0.05, -0.04, 2.31)).outcome, Outcome::kApplied);
+  // Prior of yaw + offset: gyro 4e-5 / cos^2(pitch) + drift 4e-7 + the first reading's 1e-6; this one's 1e-6.
+  const double turn_var = 4e-5 / (std::cos(0.04) * std::cos(0.04));
+  EXPECT_NEAR(s.x(kYaw), 0.3 + 0.01 * turn_var / (turn_var + 4e-7 + 2e-6), 1e-5);
+  EXPECT_NEAR(s.x(kYawOffset), 2.0, 1e-3);
+}
+
+TEST(Imu, HugeYawVarianceMeansYawIsNotMeasured)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  ImuMeasurement m = imuAt(0.0, 0.0, 0.0, 1.5);
+  m.orientation_cov(2, 2) = 1e5;  // ardrone_autonomy's habit
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_FALSE(s.yaw_offset_initialized);
+  EXPECT_NEAR(s.x(kYaw), 0.3, 1e-12);
+}
+
+TEST(Accel, LevelHoverReadingGravityLeavesAccelerationZero)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  AccelMeasurement m;
+  m.accel_mps2 << 0.0, 0.0, 9.80665;
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_NEAR(s.x.segment<3>(kAx).norm(), 0.0, 1e-12);
+  // An accelerometer reading of 1 m/s^2 forward moves the acceleration state only a little: its
+  // variance (1.5^2) is large against the prior (0.5^2), and a pitch of the prior (0.05^2, seen through
+  // g) explains part of it: gain 0.25 / (0.25 + g^2 0.0025 + 2.25) along the heading (yaw 0.3).
+  m.accel_mps2 << 1.0, 0.0, 9.80665;
+  FilterState t = ekf.initialState(0.0);
+  ASSERT_EQ(ekf.update(t, m).outcome, Outcome::kApplied);
+  const double gain = 0.25 / (0.25 + 9.80665 * 9.80665 * 0.0025 + 2.25);
+  EXPECT_NEAR(t.x(kAx), gain * std::cos(0.3), 1e-9);
+  EXPECT_NEAR(t.x(kAy), gain * std::sin(0.3), 1e-9);
+}
+
+TEST(Sonar, TiltedBeamAndMountAreCompensated)
+{
+  // Roll 0.2: the sonar (0.03 m below base_link) sits at z - 0.03 cos 0.2; its beam is tilted 0.2
+  // from the vertical, so a floor at 0 is seen at range (z - 0.03 cos 0.2) / cos 0.2.
+  EkfParams params = baseParams();
+  params.initial_pose = {{0.0, 0.0, 1.0, 0.0}};
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  s.x(kRoll) = 0.2;
+  double c = 0.0;
+  const double expected = (1.0 - 0.03 * std::cos(0.2)) / std::cos(0.2);
+  EXPECT_NEAR(ekf.expectedRange(s, &c), expected, 1e-12);
+  EXPECT_NEAR(c, std::cos(0.2), 1e-12);
+  // A reading 2 cm longer raises z by about 2 cm cos 0.2 (z prior 1 cm against sonar 2 cm).
+  SonarMeasurement m;
+  m.range_m = expected + 0.02;
+  m.min_range_m = 0.05;
+  m.max_range_m = 6.0;
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_GT(s.x(kPz), 1.0);
+  EXPECT_NEAR(ekf.expectedRange(s, nullptr), expected + 0.02, 0.02);
+}
+
+TEST(Sonar, OutOfRangeIsRefused)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  SonarMeasurement m;
+  m.range_m = 6.0;
+  m.min_range_m = 0.05;
+  m.max_range_m = 6.0;
+  EXPECT_EQ(ekf.update(s, m).outcome, Outcome::kInvalid);
+  m.range_m = 0.01;
+  EXPECT_EQ(ekf.update(s, m).outcome, Outcome::kInvalid);
+}
+
+TEST(Pose, YawInnovationWrapsAcrossPi)
+{
+  // State yaw 3.00, fix yaw -3.10: the innovation is 2 pi - 6.1 = +0.183 rad, not -6.1.
+  EkfParams params = baseParams();
+  params.initial_pose = {{0.0, 0.0, 0.8, 3.00}};
+  params.initial_sigma_yaw_rad = 0.1;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  PoseMeasurement fix;
+  fix.orientation = quat(0.0, 0.0, -3.10);
+  fix.cov.diagonal() << 0.01, 0.01, 1e6, 1e6, 1e6, 0.01;
+  const UpdateResult r = ekf.update(s, fix);
+  ASSERT_EQ(r.outcome, Outcome::kApplied) << r.message;
+  // Gain 0.01 / (0.01 + 0.01) = 0.5 on the innovation 2 pi - 6.1.
+  const double innovation = 2.0 * M_PI - 6.10;
+  EXPECT_NEAR(s.x(kYaw), 3.00 + 0.5 * innovation, 1e-9);
+  EXPECT_GT(std::abs(s.x(kYaw)), 3.0);
+  EXPECT_LE(s.x(kYaw), M_PI);
+  EXPECT_GT(s.x(kYaw), -M_PI);
+}
+
+TEST(Pose, OutlierIsRejectedAndUnusedComponentsIgnored)
+{
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  const FilterState before = s;
+  PoseMeasurement fix;
+  fix.position_m << 6.0, 2.0, 0.8;  // 5 m from the state (1, 2), sigma_xy 0.01 + 0.05
+  fix.orientation = quat(0.0, 0.0, 0.3);
+  fix.cov.diagonal() << 0.0025, 0.0025, 1e6, 1e6, 1e6, 1e6;
+  const UpdateResult r = ekf.update(s, fix);
+  EXPECT_EQ(r.outcome, Outcome::kRejected);
+  EXPECT_GT(std::sqrt(r.mahalanobis_sq), 50.0);
+  EXPECT_EQ(s.x, before.x);
+  // Only the yaw has a usable variance here: x and y are not touched.
+  PoseMeasurement yaw_only;
+  yaw_only.position_m << 6.0, 2.0, 0.8;
+  yaw_only.orientation = quat(0.0, 0.0, 0.32);
+  yaw_only.cov.diagonal() << 1e6, 1e6, 1e6, 1e6, 1e6, 1e-4;
+  ASSERT_EQ(ekf.update(s, yaw_only).outcome, Outcome::kApplied);
+  EXPECT_DOUBLE_EQ(s.x(kPx), 1.0);
+  EXPECT_NEAR(s.x(kYaw), 0.3 + 0.02 * 1e-4 / (1e-4 + 1e-4), 1e-9);
+}
+
+TEST(Params, ValidateNamesTheBadField)
+{
+  EkfParams p;
+  p.gate_pose_sigma = 0.0;
+  try
+  {
+    p.validate();
+    FAIL() << "validate() accepted gate_pose_sigma = 0";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("gate_pose_sigma"), std::string::npos) << e.what();
+  }
+  EkfParams q;
+  q.velocity_frame = "world";
+  EXPECT_THROW(q.validate(), std::invalid_argument);
+  EkfParams r;
+  r.sonar_mount_xyzw = {{0.0, 0.0, 0.0, 2.0}};
+  EXPECT_THROW(r.validate(), std::invalid_argument);
+  NodeParams n;
+  n.odom_frame = "map";
+  EXPECT_THROW(n.validate(), std::invalid_argument);
+  EXPECT_NO_THROW(EkfParams().validate());
+  EXPECT_NO_THROW(NodeParams().validate());
+}
+
+}  // namespace ardrone_ekf
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
