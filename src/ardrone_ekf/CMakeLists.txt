@@ -5,18 +5,32 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-find_package(catkin REQUIRED)
+set(EKF_CATKIN_DEPS
+  ardrone_msgs
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  nav_msgs
+  roscpp
+  sensor_msgs
+  std_msgs
+  std_srvs
+  tf2
+  tf2_ros
+)
+find_package(catkin REQUIRED COMPONENTS ${EKF_CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ${EKF_CATKIN_DEPS}
   DEPENDS EIGEN3 YAML_CPP
 )
 
 include_directories(include)
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
 set(EKF_WARNINGS -Wall -Wextra -Werror)
 
@@ -31,13 +45,41 @@ add_library(${PROJECT_NAME}_core
 target_link_libraries(${PROJECT_NAME}_core yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${EKF_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS layer: conversions, parameter reader, the node wrapper.
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/ekf_node.cpp
+  src/ros/param_reader.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${EKF_WARNINGS})
+
+add_executable(${PROJECT_NAME}_node src/nodes/${PROJECT_NAME}_node.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${EKF_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+install(TARGETS ${PROJECT_NAME}_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+# The suite keeps launch files and configs at the workspace root; ours are installed with the same
+# relative layout, so that launch/include/ekf.launch still finds ../../config/ekf.yaml.
+get_filename_component(SUITE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+#catkin_lint: ignore_once external_file
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../launch/include/ekf.launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch/include
+)
+#catkin_lint: ignore_once external_file
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/ekf.yaml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
 )
 
 if(CATKIN_ENABLE_TESTING)
@@ -54,9 +96,17 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ekf_trajectory ${PROJECT_NAME}_core)
   target_compile_options(test_ekf_trajectory PRIVATE ${EKF_WARNINGS})
 
+  find_package(rostest REQUIRED)
+  find_package(rosgraph_msgs REQUIRED)
+  add_rostest_gtest(test_ekf_node_contract test/ros/node_contract.test test/ros/node_contract_test.cpp)
+  target_link_libraries(test_ekf_node_contract ${catkin_LIBRARIES})
+  target_include_directories(test_ekf_node_contract SYSTEM PRIVATE ${rosgraph_msgs_INCLUDE_DIRS})
+  add_dependencies(test_ekf_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+  target_compile_options(test_ekf_node_contract PRIVATE ${EKF_WARNINGS})
+
   catkin_add_gtest(test_ekf_config test/unit/config_test.cpp)
   target_link_libraries(test_ekf_config ${PROJECT_NAME}_core)
   target_compile_options(test_ekf_config PRIVATE ${EKF_WARNINGS})
   target_compile_definitions(test_ekf_config PRIVATE
-    EKF_CONFIG_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/ekf.yaml")
+    EKF_CONFIG_YAML="${SUITE_ROOT}/config/ekf.yaml")
 endif()

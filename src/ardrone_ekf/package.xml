@@ -7,15 +7,29 @@
     plus the onboard-yaw offset and the surface height under the drone, prediction by eq. 3,
     body-velocity, attitude, sonar, accelerometer and absolute-fix updates with Mahalanobis gates,
     late fixes applied at their stamp by replaying a bounded history, and REP-105 frames
-    (map -> odom -> base_link). This revision: the ROS-free core (ardrone_ekf_core).
+    (map -> odom -> base_link). A ROS-free core (ardrone_ekf_core) and a thin node on standard messages.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>ardrone_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>yaml-cpp</depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rospy</test_depend>
 </package>
