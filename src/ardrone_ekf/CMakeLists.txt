@@ -59,12 +59,18 @@ add_executable(${PROJECT_NAME}_node src/nodes/${PROJECT_NAME}_node.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${EKF_WARNINGS})
 
+# Benchmark (scripts/bench runs it as bench_ekf --out DIR); drives the core with the synthetic flights
+# of the tests.
+add_executable(bench_ekf bench/bench_ekf.cpp test/common/synthetic.cpp)
+target_link_libraries(bench_ekf ${PROJECT_NAME}_core)
+target_compile_options(bench_ekf PRIVATE ${EKF_WARNINGS})
+
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_node
+install(TARGETS ${PROJECT_NAME}_node bench_ekf
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
