@@ -57,7 +57,7 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_SIM_TEST_DEFINITIONS
     ARDRONE_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
-  foreach(unit command motion_model world)
+  foreach(unit command motion_model renderer sensor_model simulator world)
     catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
     target_link_libraries(test_${unit} ${PROJECT_NAME}_core)
     target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})

@@ -147,6 +147,10 @@ const SensorSample& SensorModel::update(const DroneState& truth, const World& wo
 
   // Sonar at its own rate.
   s.sonar_updated = false;
+  if (next_sonar_time_s_ < 0.0)
+  {
+    next_sonar_time_s_ = truth.time_s;
+  }
   if (truth.time_s + 1e-9 >= next_sonar_time_s_)
   {
     next_sonar_time_s_ += 1.0 / params_.sonar.rate_hz;

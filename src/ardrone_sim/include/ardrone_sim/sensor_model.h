@@ -143,7 +143,7 @@ private:
   SensorSample sample_;
   Eigen::Vector3d prev_velocity_mps_ = Eigen::Vector3d::Zero();
   bool have_prev_ = false;
-  double next_sonar_time_s_ = 0.0;
+  double next_sonar_time_s_ = -1.0;  // < 0: measure with the first sample
   Eigen::Vector2d velocity_error_ = Eigen::Vector2d::Zero();
   double yaw_drift_rad_ = 0.0;
   Eigen::Vector2d trim_rad_ = Eigen::Vector2d::Zero();
