@@ -125,7 +125,7 @@ void EkfNode::process(const Measurement& m, bool dead_reckoning_too)
     const ProcessResult o = odom_filter_->process(m);
     if (o.status == Status::kResetTimeJump && r.status != Status::kResetTimeJump)
     {
-      ROS_WARN_NAMED("ardrone_ekf", "odom filter: %s", o.message.c_str());
+      ROS_WARN_THROTTLE_NAMED(1.0, "ardrone_ekf", "odom filter: %s", o.message.c_str());
     }
   }
   const std::string logger = loggerFor(input);
@@ -148,7 +148,7 @@ void EkfNode::process(const Measurement& m, bool dead_reckoning_too)
       ROS_WARN_THROTTLE_NAMED(kLogPeriodS, logger, "%s", r.message.c_str());
       break;
     case Status::kResetTimeJump:
-      ROS_WARN_NAMED("ardrone_ekf", "%s", r.message.c_str());
+      ROS_WARN_THROTTLE_NAMED(1.0, "ardrone_ekf", "%s", r.message.c_str());
       ++resets_;
       last_published_s_ = -1.0;
       tf_buffer_.clear();
@@ -243,16 +243,16 @@ void EkfNode::resolveSonarMount(const std::string& frame_id)
     map_filter_->setSonarMount(xyz, q);
     odom_filter_->setSonarMount(xyz, q);
     sonar_mount_resolved_ = true;
-    ROS_INFO_NAMED("ardrone_ekf.sonar", "sonar mount from tf %s -> %s: [%.3f, %.3f, %.3f]",
-                   config_.node.base_frame.c_str(), frame_id.c_str(), xyz.x(), xyz.y(), xyz.z());
+    ROS_INFO_ONCE_NAMED("ardrone_ekf.sonar", "sonar mount from tf %s -> %s: [%.3f, %.3f, %.3f]",
+                        config_.node.base_frame.c_str(), frame_id.c_str(), xyz.x(), xyz.y(), xyz.z());
   }
   catch (const tf2::TransformException& e)
   {
     if ((now - first_sonar_).toSec() >= config_.node.sonar_tf_wait_s)
     {
       sonar_mount_resolved_ = true;
-      ROS_WARN_NAMED("ardrone_ekf.sonar", "no tf %s -> '%s' after %.1f s (%s): using sonar_mount_xyz_m/xyzw",
-                     config_.node.base_frame.c_str(), frame_id.c_str(), config_.node.sonar_tf_wait_s, e.what());
+      ROS_WARN_ONCE_NAMED("ardrone_ekf.sonar", "no tf %s -> '%s' after %.1f s (%s): using sonar_mount_xyz_m/xyzw",
+                          config_.node.base_frame.c_str(), frame_id.c_str(), config_.node.sonar_tf_wait_s, e.what());
     }
   }
 }
