@@ -110,6 +110,10 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_ekf_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
   target_compile_options(test_ekf_node_contract PRIVATE ${EKF_WARNINGS})
 
+  add_rostest_gtest(test_ekf_param_reader test/ros/param_reader.test test/ros/param_reader_test.cpp)
+  target_link_libraries(test_ekf_param_reader ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_compile_options(test_ekf_param_reader PRIVATE ${EKF_WARNINGS})
+
   catkin_add_gtest(test_ekf_config test/unit/config_test.cpp)
   target_link_libraries(test_ekf_config ${PROJECT_NAME}_core)
   target_compile_options(test_ekf_config PRIVATE ${EKF_WARNINGS})
