@@ -5,37 +5,96 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(ARDRONE_DRIVER_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+set(ARDRONE_DRIVER_CATKIN_DEPS
+  ardrone_msgs
+  camera_info_manager
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  image_transport
+  roscpp
+  sensor_msgs
+  std_msgs
+  std_srvs
+  tf2_ros
+)
+find_package(catkin REQUIRED COMPONENTS ${ARDRONE_DRIVER_CATKIN_DEPS})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
 )
 
-# ROS-free protocol library: no catkin include directories on purpose.
-add_library(${PROJECT_NAME}_core
+# ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
+# that none of its files includes a ROS or message header.
+set(ARDRONE_DRIVER_CORE_SOURCES
   src/at_commands.cpp
+  src/config_handshake.cpp
+  src/driver_params.cpp
+  src/drone_link.cpp
   src/navdata.cpp
+  src/net.cpp
   src/pave.cpp
   src/video_decoder.cpp
 )
+set(ARDRONE_DRIVER_CORE_HEADERS
+  include/${PROJECT_NAME}/at_commands.h
+  include/${PROJECT_NAME}/config_handshake.h
+  include/${PROJECT_NAME}/driver_params.h
+  include/${PROJECT_NAME}/drone_link.h
+  include/${PROJECT_NAME}/navdata.h
+  include/${PROJECT_NAME}/net.h
+  include/${PROJECT_NAME}/pave.h
+  include/${PROJECT_NAME}/video_decoder.h
+)
+foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
+  file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
+  if(ros_includes)
+    message(FATAL_ERROR "${f} is part of the ROS-free core but includes: ${ros_includes}")
+  endif()
+endforeach()
+add_library(${PROJECT_NAME}_core ${ARDRONE_DRIVER_CORE_SOURCES})
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_core PRIVATE PkgConfig::LIBAV)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# Thin ROS layer: conversions, parameter reader, the wrapper class.
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/driver_ros.cpp
+  src/ros/param_reader.cpp
+)
+target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(${PROJECT_NAME}_node src/nodes/ardrone_driver_node.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS ${PROJECT_NAME}_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
 
 if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
   set(ARDRONE_DRIVER_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  get_filename_component(ARDRONE_DRIVER_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config" ABSOLUTE)
 
   catkin_add_gtest(at_commands_test test/unit/at_commands_test.cpp)
   target_link_libraries(at_commands_test ${PROJECT_NAME}_core gtest_main)
@@ -50,4 +109,26 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
   target_compile_options(pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+
+  catkin_add_gtest(drone_link_test test/unit/drone_link_test.cpp)
+  target_link_libraries(drone_link_test ${PROJECT_NAME}_core gtest_main)
+  target_compile_options(drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+
+  catkin_add_gtest(params_test test/unit/params_test.cpp)
+  target_link_libraries(params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
+  target_compile_options(params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+
+  catkin_add_gtest(conversions_test test/unit/conversions_test.cpp)
+  target_link_libraries(conversions_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(conversions_test SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_options(conversions_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(conversions_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+
+  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
+  target_link_libraries(driver_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+  add_dependencies(driver_rostest ${PROJECT_NAME}_node)
 endif()
