@@ -1,7 +1,7 @@
 # The paper's Figure 8/9 maneuver (section 4.1.2): pitch pulses of s = 0.15 lasting 0.1, 1, 2, 3
-# and 5 s, each followed by a null signal long enough to stop (4 s), then the same pulse
-# backwards. Played open loop against the clock by ardrone_autopilot (same script on the
-# simulator and the real drone).
+# and 5 s, each followed by a null signal long enough to stop (8 s: zero tilt, not hover, so only
+# drag brakes, as in the paper's model), then the same pulse backwards. Played open loop against
+# the clock by ardrone_autopilot (the same script on the simulator and the real drone).
 #
 # Maneuver flight format (refused before take-off on any error):
 #   maneuver: list of time points, strictly increasing:
@@ -21,23 +21,23 @@ maneuver:
   - {t_ms: 0, action: takeoff}
   - {t_ms: 5000, action: move, pitch: -0.15}
   - {t_ms: 5100, action: move}
-  - {t_ms: 9100, action: move, pitch: 0.15}
-  - {t_ms: 9200, action: move}
-  - {t_ms: 13200, action: move, pitch: -0.15}
-  - {t_ms: 14200, action: move}
-  - {t_ms: 18200, action: move, pitch: 0.15}
-  - {t_ms: 19200, action: move}
-  - {t_ms: 23200, action: move, pitch: -0.15}
-  - {t_ms: 25200, action: move}
-  - {t_ms: 29200, action: move, pitch: 0.15}
+  - {t_ms: 13100, action: move, pitch: 0.15}
+  - {t_ms: 13200, action: move}
+  - {t_ms: 21200, action: move, pitch: -0.15}
+  - {t_ms: 22200, action: move}
+  - {t_ms: 30200, action: move, pitch: 0.15}
   - {t_ms: 31200, action: move}
-  - {t_ms: 35200, action: move, pitch: -0.15}
-  - {t_ms: 38200, action: move}
-  - {t_ms: 42200, action: move, pitch: 0.15}
-  - {t_ms: 45200, action: move}
-  - {t_ms: 49200, action: move, pitch: -0.15}
-  - {t_ms: 54200, action: move}
-  - {t_ms: 58200, action: move, pitch: 0.15}
-  - {t_ms: 63200, action: move}
-  - {t_ms: 67200, action: hover}
-  - {t_ms: 69200, action: land}
+  - {t_ms: 39200, action: move, pitch: -0.15}
+  - {t_ms: 41200, action: move}
+  - {t_ms: 49200, action: move, pitch: 0.15}
+  - {t_ms: 51200, action: move}
+  - {t_ms: 59200, action: move, pitch: -0.15}
+  - {t_ms: 62200, action: move}
+  - {t_ms: 70200, action: move, pitch: 0.15}
+  - {t_ms: 73200, action: move}
+  - {t_ms: 81200, action: move, pitch: -0.15}
+  - {t_ms: 86200, action: move}
+  - {t_ms: 94200, action: move, pitch: 0.15}
+  - {t_ms: 99200, action: move}
+  - {t_ms: 107200, action: hover}
+  - {t_ms: 109200, action: land}

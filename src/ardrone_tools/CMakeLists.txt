@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.10)
+project(ardrone_tools)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS ardrone_sim visual_map)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core)
+
+catkin_python_setup()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ardrone_sim visual_map
+  DEPENDS EIGEN3 OpenCV
+)
+
+set(OUR_WARNINGS -Wall -Wextra -Werror)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# ROS-free experiment runners on ardrone_sim_core.
+add_library(${PROJECT_NAME}_core src/motion_validation.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
+
+add_executable(motion_validation src/tools/motion_validation_main.cpp)
+target_link_libraries(motion_validation ${PROJECT_NAME}_core)
+target_compile_options(motion_validation PRIVATE ${OUR_WARNINGS})
+
+catkin_install_python(PROGRAMS scripts/run_supervisor scripts/validate_motion_model
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_motion_validation test/unit/motion_validation_test.cpp test/unit/test_main.cpp)
+  target_link_libraries(test_motion_validation ${PROJECT_NAME}_core)
+  target_compile_options(test_motion_validation PRIVATE ${OUR_WARNINGS})
+
+  # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
+  # on a free port). Both need this workspace's devel space, which run_tests provides.
+  foreach(py_test validate_motion_model supervisor)
+    catkin_run_tests_target(pytest test_${py_test} pytest-test_${py_test}.xml
+      COMMAND "/usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test/python/test_${py_test}.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_${py_test}.xml"
+      DEPENDENCIES motion_validation)
+  endforeach()
+endif()

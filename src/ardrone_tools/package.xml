@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>ardrone_tools</name>
+  <version>0.1.0</version>
+  <description>
+    Experiment tools of the AR.Drone localization suite: the motion-model validation runner (the
+    paper's Table 1, Figure 9 and hover statistics on ardrone_sim_core, with plots) and the run
+    supervisor that records an experiment's bag and ends the launch once the autopilot is done.
+  </description>
+  <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
+
+  <depend>ardrone_sim</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>visual_map</depend>
+
+  <exec_depend>catkin</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>roslaunch</test_depend>
+</package>

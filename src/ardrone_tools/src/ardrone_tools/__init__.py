@@ -1,0 +1,1 @@
+"""Python side of ardrone_tools: run supervision, experiment plots."""

@@ -1,0 +1,220 @@
+"""Ends an experiment launch cleanly: records a bag with `rosbag record`, lets the autopilot take
+off once the recorder listens, waits for the autopilot's done signal, stops the recorder with
+SIGINT so that the bag is closed (no .bag.active), writes a run summary, then exits. Started with
+required="true", its exit ends the launch.
+
+Private parameters (all checked; unknown ones are warned about):
+  ~bag (str)              bag file to write ('' = do not record)
+  ~topics (list of str)   topics to record
+  ~ready_topics (list)    the flight starts once the recorder subscribes to these
+  ~compression (str)      none | lz4 | bz2
+  ~done_topic (str)       std_msgs/Bool, latched (true = flown as planned)
+  ~start_topic (str)      std_msgs/Empty, latched, published when the recorder is ready
+  ~watch_node (str)       stop (as a failure) when this node disappears ('' = no watch)
+  ~linger_s (float)       wall seconds to keep recording after done
+  ~timeout_s (float)      wall seconds for the whole run, 0 = no limit
+  ~ready_timeout_s (float) wall seconds to wait for the recorder before starting anyway
+  ~summary (str)          JSON file for the run summary ('' = none)
+"""
+import json
+import os
+import signal
+import subprocess
+import time
+
+import rosgraph
+import rospy
+from std_msgs.msg import Bool, Empty, String
+
+from ardrone_tools.bag_check import bag_state
+
+PARAMS = {
+    "bag": (str, ""),
+    "topics": (list, []),
+    "ready_topics": (list, []),
+    "compression": (str, "lz4"),
+    "done_topic": (str, "/autopilot/done"),
+    "start_topic": (str, "/autopilot/start"),
+    "status_topic": (str, "/autopilot/status"),
+    "watch_node": (str, "/autopilot"),
+    "linger_s": (float, 1.0),
+    "timeout_s": (float, 0.0),
+    "ready_timeout_s": (float, 30.0),
+    "summary": (str, ""),
+}
+
+
+def read_params():
+    """The supervisor's parameters, type-checked; raises ValueError naming the bad one."""
+    values = {}
+    for name, (kind, default) in PARAMS.items():
+        value = rospy.get_param("~" + name, default)
+        if kind is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, kind) or isinstance(value, bool) != (kind is bool):
+            raise ValueError("parameter ~%s must be a %s, got %r" % (name, kind.__name__, value))
+        values[name] = value
+    for name in ("topics", "ready_topics"):
+        if not all(isinstance(t, str) and t for t in values[name]):
+            raise ValueError("parameter ~%s must be a list of topic names" % name)
+    if values["compression"] not in ("none", "lz4", "bz2"):
+        raise ValueError("parameter ~compression must be none, lz4 or bz2, got %r" % values["compression"])
+    for name in ("linger_s", "timeout_s", "ready_timeout_s"):
+        if values[name] < 0.0:
+            raise ValueError("parameter ~%s must be >= 0" % name)
+    if values["bag"] and not values["topics"]:
+        raise ValueError("parameter ~topics is empty but ~bag is set")
+    ns = rospy.get_name() + "/"
+    for key in rospy.get_param_names():
+        if key.startswith(ns) and key[len(ns):] not in PARAMS:
+            rospy.logwarn("run_supervisor: unknown parameter %s is ignored", key)
+    return values
+
+
+class RunSupervisor(object):
+    def __init__(self, params):
+        self.p = params
+        self.done = None
+        self.status = ""
+        self.recorder = None
+        # __name:= takes a base name; the recorder lives in this node's namespace.
+        self.recorder_base = rospy.get_name().split("/")[-1] + "_recorder"
+        self.recorder_name = rospy.get_namespace().rstrip("/") + "/" + self.recorder_base
+        self.started_wall = time.time()
+        self.start_pub = rospy.Publisher(self.p["start_topic"], Empty, queue_size=1, latch=True)
+        rospy.Subscriber(self.p["done_topic"], Bool, self.on_done, queue_size=1)
+        rospy.Subscriber(self.p["status_topic"], String, self.on_status, queue_size=10)
+        self.master = rosgraph.Master(rospy.get_name())
+
+    def on_done(self, msg):
+        if self.done is None:
+            rospy.loginfo("run_supervisor: autopilot done (%s)", "success" if msg.data else "failure")
+        self.done = bool(msg.data)
+
+    def on_status(self, msg):
+        self.status = msg.data
+
+    def start_recorder(self):
+        bag = self.p["bag"]
+        os.makedirs(os.path.dirname(os.path.abspath(bag)), exist_ok=True)
+        cmd = ["rosbag", "record", "-O", bag, "__name:=" + self.recorder_base]
+        if self.p["compression"] != "none":
+            cmd.insert(2, "--" + self.p["compression"])
+        cmd += self.p["topics"]
+        rospy.loginfo("run_supervisor: recording %d topics to %s", len(self.p["topics"]), bag)
+        # Its own session: a Ctrl-C on the terminal reaches roslaunch, which tells this node; the
+        # recorder is stopped here, in order, and never killed half-way through a write.
+        self.recorder = subprocess.Popen(cmd, start_new_session=True)
+
+    def recorder_listening(self):
+        try:
+            _, subscribers, _ = self.master.getSystemState()
+        except (rosgraph.MasterError, OSError):
+            return False
+        subs = {topic: nodes for topic, nodes in subscribers}
+        return all(self.recorder_name in subs.get(t, []) for t in self.p["ready_topics"])
+
+    def node_alive(self, name):
+        try:
+            _, _, services = self.master.getSystemState()
+        except (rosgraph.MasterError, OSError):
+            return True
+        return any(name in nodes for _, nodes in services)
+
+    def wait_until_ready(self):
+        deadline = time.time() + self.p["ready_timeout_s"]
+        while not rospy.is_shutdown() and time.time() < deadline:
+            if self.recorder is not None and self.recorder.poll() is not None:
+                raise RuntimeError("rosbag record exited early with code %d" % self.recorder.returncode)
+            if self.recorder is None or self.recorder_listening():
+                return True
+            time.sleep(0.1)
+        return False
+
+    def stop_recorder(self):
+        if self.recorder is None or self.recorder.poll() is not None:
+            return
+        self.recorder.send_signal(signal.SIGINT)
+        try:
+            self.recorder.wait(timeout=60.0)
+        except subprocess.TimeoutExpired:
+            rospy.logerr("run_supervisor: rosbag record ignored SIGINT for 60 s; terminating it")
+            self.recorder.terminate()
+            self.recorder.wait(timeout=10.0)
+
+    def run(self):
+        outcome = "interrupted"
+        bag_ok, bag_message, counts = True, "not recording", {}
+        try:
+            outcome = self.supervise()
+        except (RuntimeError, OSError) as e:
+            outcome = "error"
+            rospy.logerr("run_supervisor: %s", e)
+        finally:
+            self.stop_recorder()
+        if self.p["bag"]:
+            bag_ok, bag_message, counts = bag_state(self.p["bag"])
+            (rospy.loginfo if bag_ok else rospy.logerr)("run_supervisor: %s", bag_message)
+        summary = {
+            "outcome": outcome,
+            "autopilot_status": self.status,
+            "wall_time_s": round(time.time() - self.started_wall, 3),
+            "sim_time_s": rospy.get_time(),
+            "bag": self.p["bag"],
+            "bag_ok": bag_ok,
+            "bag_message": bag_message,
+            "message_counts": counts,
+        }
+        if self.p["summary"]:
+            tmp = self.p["summary"] + ".tmp"
+            with open(tmp, "w") as fh:
+                json.dump(summary, fh, indent=2, sort_keys=True)
+            os.replace(tmp, self.p["summary"])
+        rospy.loginfo("run_supervisor: %s after %.1f s wall; %s", outcome, summary["wall_time_s"], self.status)
+        return outcome == "success" and bag_ok
+
+    def supervise(self):
+        """Starts the recorder and the flight, waits for the end; returns the outcome."""
+        outcome = "interrupted"
+        if self.p["bag"]:
+            self.start_recorder()
+        if not self.wait_until_ready():
+            rospy.logwarn("run_supervisor: the recorder is not subscribed to %s after %.0f s; starting anyway",
+                          ", ".join(self.p["ready_topics"]), self.p["ready_timeout_s"])
+        self.start_pub.publish(Empty())
+        rospy.loginfo("run_supervisor: flight may start")
+        seen_node = False
+        while not rospy.is_shutdown():
+            if self.done is not None:
+                outcome = "success" if self.done else "failure"
+                break
+            if self.p["watch_node"]:
+                alive = self.node_alive(self.p["watch_node"])
+                seen_node = seen_node or alive
+                if seen_node and not alive:
+                    outcome = "autopilot_died"
+                    rospy.logerr("run_supervisor: %s is gone without a done signal", self.p["watch_node"])
+                    break
+            if self.recorder is not None and self.recorder.poll() is not None:
+                outcome = "recorder_died"
+                rospy.logerr("run_supervisor: rosbag record exited with code %d", self.recorder.returncode)
+                break
+            if self.p["timeout_s"] > 0.0 and time.time() - self.started_wall > self.p["timeout_s"]:
+                outcome = "timeout"
+                rospy.logerr("run_supervisor: no done signal within %.0f s (wall)", self.p["timeout_s"])
+                break
+            time.sleep(0.1)
+        if outcome in ("success", "failure"):
+            time.sleep(self.p["linger_s"])
+        return outcome
+
+
+def main():
+    rospy.init_node("run_supervisor")
+    try:
+        params = read_params()
+    except ValueError as e:
+        rospy.logfatal("run_supervisor: %s", e)
+        return 2
+    ok = RunSupervisor(params).run()
+    return 0 if ok else 1
