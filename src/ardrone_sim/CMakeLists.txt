@@ -44,6 +44,22 @@ add_library(${PROJECT_NAME}_core
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_SIM_WARNINGS})
 
+# Floor textures of the shipped worlds, generated deterministically next to their YAML
+# (config/worlds/<world>_floor.png, ignored by git).
+set(ARDRONE_SIM_WORLDS gym concrete)
+set(ARDRONE_SIM_FLOOR_IMAGES)
+foreach(world ${ARDRONE_SIM_WORLDS})
+  set(image ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}_floor.png)
+  add_custom_command(OUTPUT ${image}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_floor.py
+      ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}.yaml
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_floor.py ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}.yaml
+    COMMENT "Generating the ${world} floor texture"
+    VERBATIM)
+  list(APPEND ARDRONE_SIM_FLOOR_IMAGES ${image})
+endforeach()
+add_custom_target(${PROJECT_NAME}_worlds ALL DEPENDS ${ARDRONE_SIM_FLOOR_IMAGES})
+
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -52,15 +68,22 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
+catkin_install_python(PROGRAMS scripts/generate_floor.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
 
 if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_SIM_TEST_DEFINITIONS
     ARDRONE_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
-  foreach(unit command motion_model renderer sensor_model simulator world)
+  foreach(unit command motion_model renderer sensor_model simulator world worlds)
     catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
     target_link_libraries(test_${unit} ${PROJECT_NAME}_core)
     target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
     target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS})
   endforeach()
+  add_dependencies(test_worlds ${PROJECT_NAME}_worlds)
+
+  catkin_run_tests_target(pytest test_generate_floor pytest-test_generate_floor.xml
+    COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test/test_generate_floor.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_generate_floor.xml")
 endif()

@@ -219,7 +219,7 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
       cv::Vec3d target;
       for (int c = 0; c < 3; ++c)
       {
-        target[c] = std::clamp(lum / mean[c], 0.5, 2.0);
+        target[c] = std::clamp(std::pow(lum / mean[c], nz.white_balance.strength), 0.5, 2.0);
       }
       if (!gains_initialised_)
       {

@@ -41,6 +41,7 @@ void NoiseParams::validate() const
   requireNonNegative(w, "barometer.sigma_pa", barometer.sigma_pa);
   detail::requireRange(w, "image.sigma", image.sigma, 0.0, 60.0, "must be in [0, 60] levels");
   requirePositive(w, "white_balance.time_constant_s", white_balance.time_constant_s);
+  detail::requireRange(w, "white_balance.strength", white_balance.strength, 0.0, 1.0, "must be in [0, 1]");
   detail::requireRange(w, "motion_blur.exposure_s", motion_blur.exposure_s, 0.0, 0.1, "must be in [0, 0.1] s");
   detail::requireRange(w, "video_latency.latency_s", video_latency.latency_s, 0.0, 5.0, "must be in [0, 5] s");
   detail::requireRange(w, "video_latency.jitter_s", video_latency.jitter_s, 0.0, video_latency.latency_s,

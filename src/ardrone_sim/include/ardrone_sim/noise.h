@@ -128,12 +128,14 @@ struct NoiseParams
     double sigma = 2.0;
   } image;
 
-  // Gray-world automatic white balance: per-channel gains follow the frame's channel means with a
-  // first-order lag.
+  // Gray-world automatic white balance: per-channel gains (mean luminance / channel mean)^strength
+  // follow the frame's channel means with a first-order lag; strength 1 makes every frame
+  // neutral grey on average, the camera's partial correction is nearer 0.5.
   struct WhiteBalance
   {
     bool enabled = true;
     double time_constant_s = 0.5;
+    double strength = 0.5;
   } white_balance;
 
   // Blur along the image motion during the exposure.

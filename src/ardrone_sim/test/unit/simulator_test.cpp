@@ -290,6 +290,7 @@ TEST(Simulator, WhiteBalanceNoiseAndBlur)
   NoiseParams n;
   n.image.sigma = 3.0;
   n.white_balance.time_constant_s = 0.2;
+  n.white_balance.strength = 1.0;
   const visual_map::PinholeCamera cam = visual_map::PinholeCamera::fromHorizontalFov(160, 120, 1.0);
   CameraSimulator camera(CameraId::kBottom, cam, Eigen::Isometry3d::Identity(), 30.0, n, 3);
 
@@ -305,6 +306,13 @@ TEST(Simulator, WhiteBalanceNoiseAndBlur)
   EXPECT_NEAR(mean[1], 140.0, 2.0);
   EXPECT_NEAR(mean[2], 140.0, 2.0);
   EXPECT_NEAR(camera.whiteBalanceGains()[2], 140.0 / 90.0, 0.01);
+  // Half strength: the gain is the square root of the full correction.
+  n.white_balance.strength = 0.5;
+  CameraSimulator half(CameraId::kBottom, cam, Eigen::Isometry3d::Identity(), 30.0, n, 3);
+  cv::Mat yellow(120, 160, CV_8UC3, cv::Scalar(180, 150, 90));
+  half.applyEffects(Eigen::Vector2d::Zero(), 1.0 / 30.0, &yellow);
+  EXPECT_NEAR(half.whiteBalanceGains()[2], std::sqrt(140.0 / 90.0), 1e-9);
+  EXPECT_NEAR(half.whiteBalanceGains()[0], std::sqrt(140.0 / 180.0), 1e-9);
   cv::Scalar m;
   cv::Scalar sd;
   cv::meanStdDev(image, m, sd);
