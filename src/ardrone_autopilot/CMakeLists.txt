@@ -82,4 +82,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_autopilot_ros test/unit/conversions_test.cpp test/unit/test_main.cpp)
   target_link_libraries(test_autopilot_ros ${PROJECT_NAME}_ros)
   target_compile_options(test_autopilot_ros PRIVATE ${OUR_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  # Node contract without a simulator.
+  add_rostest(test/ros/refuse_flight.test DEPENDENCIES autopilot_node)
+  add_rostest(test/ros/pose_loss.test DEPENDENCIES autopilot_node)
 endif()

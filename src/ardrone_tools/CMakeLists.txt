@@ -48,8 +48,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_motion_validation PRIVATE ${OUR_WARNINGS})
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
-  # on a free port). Both need this workspace's devel space, which run_tests provides.
-  foreach(py_test validate_motion_model supervisor)
+  # on a free port), and roslaunch's file check of the suite-level launch files (the
+  # roslaunch_add_file_check macro only takes files inside a package; launch/ is not). They need
+  # this workspace's devel space, which run_tests provides.
+  foreach(py_test validate_motion_model supervisor launch_files)
     catkin_run_tests_target(pytest test_${py_test} pytest-test_${py_test}.xml
       COMMAND "/usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test/python/test_${py_test}.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_${py_test}.xml"
       DEPENDENCIES motion_validation)

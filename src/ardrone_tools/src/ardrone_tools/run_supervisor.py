@@ -6,6 +6,7 @@ required="true", its exit ends the launch.
 Private parameters (all checked; unknown ones are warned about):
   ~bag (str)              bag file to write ('' = do not record)
   ~topics (list of str)   topics to record
+  ~extra_topics (list)    more topics to record (e.g. images, switched on by the launch)
   ~ready_topics (list)    the flight starts once the recorder subscribes to these
   ~compression (str)      none | lz4 | bz2
   ~done_topic (str)       std_msgs/Bool, latched (true = flown as planned)
@@ -24,6 +25,7 @@ import time
 
 import rosgraph
 import rospy
+from roslib.packages import find_node
 from std_msgs.msg import Bool, Empty, String
 
 from ardrone_tools.bag_check import bag_state
@@ -31,6 +33,7 @@ from ardrone_tools.bag_check import bag_state
 PARAMS = {
     "bag": (str, ""),
     "topics": (list, []),
+    "extra_topics": (list, []),
     "ready_topics": (list, []),
     "compression": (str, "lz4"),
     "done_topic": (str, "/autopilot/done"),
@@ -54,7 +57,7 @@ def read_params():
         if not isinstance(value, kind) or isinstance(value, bool) != (kind is bool):
             raise ValueError("parameter ~%s must be a %s, got %r" % (name, kind.__name__, value))
         values[name] = value
-    for name in ("topics", "ready_topics"):
+    for name in ("topics", "extra_topics", "ready_topics"):
         if not all(isinstance(t, str) and t for t in values[name]):
             raise ValueError("parameter ~%s must be a list of topic names" % name)
     if values["compression"] not in ("none", "lz4", "bz2"):
@@ -97,11 +100,17 @@ class RunSupervisor(object):
     def start_recorder(self):
         bag = self.p["bag"]
         os.makedirs(os.path.dirname(os.path.abspath(bag)), exist_ok=True)
-        cmd = ["rosbag", "record", "-O", bag, "__name:=" + self.recorder_base]
+        # The recorder binary itself, not the `rosbag record` wrapper: the wrapper exits on SIGINT
+        # before its child has closed the bag, so waiting for it would not mean the bag is done.
+        found = find_node("rosbag", "record")
+        if not found:
+            raise RuntimeError("cannot find rosbag's record executable")
+        cmd = [found[0], "-O", bag, "__name:=" + self.recorder_base]
         if self.p["compression"] != "none":
-            cmd.insert(2, "--" + self.p["compression"])
-        cmd += self.p["topics"]
-        rospy.loginfo("run_supervisor: recording %d topics to %s", len(self.p["topics"]), bag)
+            cmd.insert(1, "--" + self.p["compression"])
+        topics = self.p["topics"] + [t for t in self.p["extra_topics"] if t not in self.p["topics"]]
+        cmd += topics
+        rospy.loginfo("run_supervisor: recording %d topics to %s", len(topics), bag)
         # Its own session: a Ctrl-C on the terminal reaches roslaunch, which tells this node; the
         # recorder is stopped here, in order, and never killed half-way through a write.
         self.recorder = subprocess.Popen(cmd, start_new_session=True)
@@ -166,6 +175,7 @@ class RunSupervisor(object):
             "message_counts": counts,
         }
         if self.p["summary"]:
+            os.makedirs(os.path.dirname(os.path.abspath(self.p["summary"])), exist_ok=True)
             tmp = self.p["summary"] + ".tmp"
             with open(tmp, "w") as fh:
                 json.dump(summary, fh, indent=2, sort_keys=True)
