@@ -6,7 +6,18 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
+  ardrone_msgs
+  geometry_msgs
+  image_transport
+  nav_msgs
+  roscpp
+  rosgraph_msgs
+  sensor_msgs
+  std_msgs
+  std_srvs
+  tf2_ros
   visual_map
+  xmlrpcpp
 )
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -14,8 +25,9 @@ find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS visual_map
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ardrone_msgs geometry_msgs image_transport nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+    std_srvs tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -36,13 +48,28 @@ add_library(${PROJECT_NAME}_core
   src/random.cpp
   src/renderer.cpp
   src/sensor_model.cpp
+  src/sim_config.cpp
   src/simulator.cpp
   src/sonar.cpp
   src/world.cpp
   src/yaml_reader.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_SIM_WARNINGS})
+
+# ROS layer: conversions, the parameter reader, the node's wrapper class.
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/param_reader.cpp
+  src/ros/sim_node.cpp
+)
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_SIM_WARNINGS})
+
+add_executable(${PROJECT_NAME}_node src/nodes/ardrone_sim_node.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros)
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_SIM_WARNINGS})
 
 # Floor textures of the shipped worlds, generated deterministically next to their YAML
 # (config/worlds/<world>_floor.png, ignored by git).
@@ -60,13 +87,23 @@ foreach(world ${ARDRONE_SIM_WORLDS})
 endforeach()
 add_custom_target(${PROJECT_NAME}_worlds ALL DEPENDS ${ARDRONE_SIM_FLOOR_IMAGES})
 
-install(TARGETS ${PROJECT_NAME}_core
+# Benchmark: scripts/bench runs it as bench_sim_speed --out DIR.
+add_executable(bench_sim_speed bench/bench_sim_speed.cpp)
+target_link_libraries(bench_sim_speed ${PROJECT_NAME}_core)
+target_compile_options(bench_sim_speed PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_compile_definitions(bench_sim_speed PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
+add_dependencies(bench_sim_speed ${PROJECT_NAME}_worlds)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(TARGETS ${PROJECT_NAME}_node bench_sim_speed
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 catkin_install_python(PROGRAMS scripts/generate_floor.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -76,13 +113,20 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_SIM_TEST_DEFINITIONS
     ARDRONE_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
-  foreach(unit command motion_model renderer sensor_model simulator world worlds)
+  foreach(unit command motion_model renderer sensor_model sim_config simulator world worlds)
     catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
     target_link_libraries(test_${unit} ${PROJECT_NAME}_core)
     target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
     target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS})
   endforeach()
   add_dependencies(test_worlds ${PROJECT_NAME}_worlds)
+  add_dependencies(test_sim_config ${PROJECT_NAME}_worlds)
+  catkin_add_gtest(test_conversions test/unit/conversions_test.cpp test/unit/test_main.cpp)
+  target_link_libraries(test_conversions ${PROJECT_NAME}_ros)
+  target_compile_options(test_conversions PRIVATE ${ARDRONE_SIM_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/ros/sim_contract.test DEPENDENCIES ${PROJECT_NAME}_node)
 
   catkin_run_tests_target(pytest test_generate_floor pytest-test_generate_floor.xml
     COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test/test_generate_floor.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_generate_floor.xml")

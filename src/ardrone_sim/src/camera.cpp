@@ -232,7 +232,25 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
         gains_ += alpha * (target - gains_);
       }
     }
-    cv::multiply(*image, cv::Scalar(gains_[0], gains_[1], gains_[2]), *image);
+    // Per-channel gains through lookup tables (saturating; cheaper than a float multiply).
+    uint8_t lut[3][256];
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      for (int v = 0; v < 256; ++v)
+      {
+        lut[ch][v] = cv::saturate_cast<uint8_t>(v * gains_[ch]);
+      }
+    }
+    for (int r = 0; r < image->rows; ++r)
+    {
+      uint8_t* p = image->ptr<uint8_t>(r);
+      for (int u = 0; u < image->cols; ++u, p += 3)
+      {
+        p[0] = lut[0][p[0]];
+        p[1] = lut[1][p[1]];
+        p[2] = lut[2][p[2]];
+      }
+    }
   }
   if (!noise_table_.empty())
   {

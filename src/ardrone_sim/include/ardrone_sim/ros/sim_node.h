@@ -1,0 +1,87 @@
+#ifndef ARDRONE_SIM_ROS_SIM_NODE_H
+#define ARDRONE_SIM_ROS_SIM_NODE_H
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <ardrone_msgs/CamSelect.h>
+#include <geometry_msgs/Twist.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <std_msgs/Empty.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "ardrone_sim/sim_config.h"
+#include "ardrone_sim/simulator.h"
+
+namespace ardrone_sim
+{
+// ardrone_sim_node: the Simulator behind the driver's ROS interface. Steps the model at 200 Hz
+// of sim time and drives /clock (paced by `speed`); publishes /ardrone/navdata, imu, velocity,
+// sonar, mag, the active camera's image_raw + camera_info (stamp = capture time, published
+// after the video latency), /ground_truth/odometry (+ tf map -> ground_truth) and the static
+// sensor mounts; takes cmd_vel (ardrone_autonomy semantics, timeout -> hover), takeoff, land,
+// reset, and serves togglecam, setcamchannel, flattrim.
+class SimNode
+{
+public:
+  // Reads the parameters, loads the world and the mounts; throws std::exception with a message
+  // naming the problem (the main logs it as FATAL and exits non-zero).
+  SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+
+  // Runs until ROS shuts down.
+  void run();
+
+private:
+  enum class Event
+  {
+    kTakeoff,
+    kLand,
+    kReset
+  };
+
+  void cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg);
+  void eventCallback(Event event);
+  bool toggleCamCallback(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool setCamChannelCallback(ardrone_msgs::CamSelect::Request& req, ardrone_msgs::CamSelect::Response& res);
+  bool flatTrimCallback(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  // One model step: apply the queued inputs, step, publish what is due.
+  void stepOnce();
+  void publishStaticTransforms();
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  SimConfig config_;
+  std::unique_ptr<Simulator> sim_;
+
+  std::mutex mutex_;  // guards sim_ and the inputs below, shared with the callbacks
+  std::vector<Event> events_;
+  bool have_command_ = false;
+  double last_command_time_s_ = 0.0;
+  bool command_timed_out_ = false;
+
+  ros::Publisher clock_pub_;
+  ros::Publisher navdata_pub_;
+  ros::Publisher imu_pub_;
+  ros::Publisher velocity_pub_;
+  ros::Publisher sonar_pub_;
+  ros::Publisher mag_pub_;
+  ros::Publisher truth_pub_;
+  image_transport::ImageTransport image_transport_;
+  image_transport::CameraPublisher bottom_pub_;
+  image_transport::CameraPublisher front_pub_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
+  std::vector<ros::Subscriber> subscribers_;
+  std::vector<ros::ServiceServer> services_;
+
+  double next_navdata_s_ = 0.0;
+  double next_truth_s_ = 0.0;
+};
+
+}  // namespace ardrone_sim
+
+#endif  // ARDRONE_SIM_ROS_SIM_NODE_H

@@ -1,0 +1,32 @@
+#include "ardrone_sim/ros/param_reader.h"
+
+#include <string>
+#include <vector>
+
+#include <ros/console.h>
+#include <ros/param.h>
+
+#include "ardrone_sim/ros/conversions.h"
+
+namespace ardrone_sim
+{
+SimConfig readSimConfig(const ros::NodeHandle& pnh)
+{
+  XmlRpc::XmlRpcValue params;
+  YAML::Node root;
+  if (ros::param::get(pnh.getNamespace(), params))
+  {
+    root = toYaml(params);
+  }
+  std::vector<std::string> unknown;
+  SimConfig config = simConfigFromYaml(root, &unknown);
+  for (const std::string& key : unknown)
+  {
+    ROS_WARN_NAMED("params", "ardrone_sim: unknown parameter %s/%s (ignored; see config/sim.yaml)",
+                   pnh.getNamespace().c_str(), key.c_str());
+  }
+  loadCalibrations(&config);
+  return config;
+}
+
+}  // namespace ardrone_sim

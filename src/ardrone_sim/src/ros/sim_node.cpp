@@ -1,0 +1,269 @@
+#include "ardrone_sim/ros/sim_node.h"
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include <rosgraph_msgs/Clock.h>
+
+#include "ardrone_sim/mounts.h"
+#include "ardrone_sim/ros/conversions.h"
+#include "ardrone_sim/ros/param_reader.h"
+
+namespace ardrone_sim
+{
+namespace
+{
+constexpr double kEps = 1e-9;
+
+const char* eventName(int event)
+{
+  switch (event)
+  {
+    case 0:
+      return "takeoff";
+    case 1:
+      return "land";
+    default:
+      return "reset (emergency toggle)";
+  }
+}
+}  // namespace
+
+SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : nh_(nh), pnh_(pnh), config_(readSimConfig(pnh)), image_transport_(nh)
+{
+  const NodeParams& p = config_.node;
+  const std::string world_file = p.resolve("world_file", p.world_file);
+  const std::string frames_file = p.resolve("frames_file", p.frames_file);
+  auto world = std::make_shared<World>(loadWorld(world_file));
+  const SensorMounts mounts = loadSensorMounts(frames_file);
+  sim_ = std::make_unique<Simulator>(config_.sim, world, mounts);
+
+  bool use_sim_time = false;
+  if (!ros::param::get("/use_sim_time", use_sim_time) || !use_sim_time)
+  {
+    ROS_WARN_NAMED("clock", "ardrone_sim: /use_sim_time is not true; other nodes will not follow the simulated clock");
+  }
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  navdata_pub_ = nh_.advertise<ardrone_msgs::Navdata>("ardrone/navdata", 50);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("ardrone/imu", 50);
+  velocity_pub_ = nh_.advertise<geometry_msgs::TwistWithCovarianceStamped>("ardrone/velocity", 50);
+  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("ardrone/sonar", 10);
+  if (config_.sim.sensors.drone_model == 2)
+  {
+    mag_pub_ = nh_.advertise<sensor_msgs::MagneticField>("ardrone/mag", 50);
+  }
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odometry", 50);
+  bottom_pub_ = image_transport_.advertiseCamera("ardrone/bottom/image_raw", 5);
+  front_pub_ = image_transport_.advertiseCamera("ardrone/front/image_raw", 5);
+
+  subscribers_.push_back(nh_.subscribe("cmd_vel", 10, &SimNode::cmdVelCallback, this));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Empty>(
+      "ardrone/takeoff", 5, [this](const std_msgs::Empty::ConstPtr&) { eventCallback(Event::kTakeoff); }));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Empty>(
+      "ardrone/land", 5, [this](const std_msgs::Empty::ConstPtr&) { eventCallback(Event::kLand); }));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Empty>(
+      "ardrone/reset", 5, [this](const std_msgs::Empty::ConstPtr&) { eventCallback(Event::kReset); }));
+  services_.push_back(nh_.advertiseService("ardrone/togglecam", &SimNode::toggleCamCallback, this));
+  services_.push_back(nh_.advertiseService("ardrone/setcamchannel", &SimNode::setCamChannelCallback, this));
+  services_.push_back(nh_.advertiseService("ardrone/flattrim", &SimNode::flatTrimCallback, this));
+  publishStaticTransforms();
+
+  ROS_INFO_STREAM_NAMED("startup", "ardrone_sim: AR.Drone "
+                                       << config_.sim.sensors.drone_model << " in '" << world_file << "' ("
+                                       << world->floor.canvas.width_px << "x" << world->floor.canvas.height_px
+                                       << " px floor, " << world->obstacles.size() << " boxes), seed "
+                                       << config_.sim.seed << ", speed " << p.speed << ", noise "
+                                       << (config_.sim.noise.enabled ? "on" : "off") << ", video channel "
+                                       << sim_->videoChannel());
+}
+
+void SimNode::publishStaticTransforms()
+{
+  const SensorMounts& m = sim_->mounts();
+  const ros::Time stamp(0.0);
+  std::vector<geometry_msgs::TransformStamped> tfs = {
+      toTransformMsg(m.T_base_bottom_camera, kBaseFrame, kBottomCameraFrame, stamp),
+      toTransformMsg(m.T_base_front_camera, kBaseFrame, kFrontCameraFrame, stamp),
+      toTransformMsg(m.T_base_sonar, kBaseFrame, kSonarFrame, stamp),
+  };
+  static_broadcaster_.sendTransform(tfs);
+}
+
+void SimNode::cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  const TwistConversion c = fromTwistMsg(*msg);
+  if (c.non_finite)
+  {
+    ROS_WARN_THROTTLE_NAMED(1.0, "cmd_vel", "ardrone_sim: cmd_vel with a NaN or infinite component refused: hover");
+  }
+  else if (c.clamped)
+  {
+    ROS_WARN_THROTTLE_NAMED(1.0, "cmd_vel", "ardrone_sim: cmd_vel component outside [-1, 1] clamped");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->setCommand(c.command);
+  have_command_ = true;
+  last_command_time_s_ = sim_->time();
+  if (command_timed_out_)
+  {
+    ROS_INFO_NAMED("cmd_vel", "ardrone_sim: cmd_vel resumed");
+    command_timed_out_ = false;
+  }
+}
+
+void SimNode::eventCallback(Event event)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  events_.push_back(event);
+}
+
+bool SimNode::toggleCamCallback(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->toggleCamera();
+  ROS_INFO_NAMED("video", "ardrone_sim: video channel %d", sim_->videoChannel());
+  return true;
+}
+
+bool SimNode::setCamChannelCallback(ardrone_msgs::CamSelect::Request& req, ardrone_msgs::CamSelect::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->setVideoChannel(req.channel);
+  ROS_INFO_NAMED("video", "ardrone_sim: video channel %d (requested %d)", sim_->videoChannel(), req.channel);
+  res.result = true;
+  return true;
+}
+
+bool SimNode::flatTrimCallback(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (sim_->flatTrim())
+  {
+    ROS_INFO_NAMED("control", "ardrone_sim: flat trim done");
+  }
+  else
+  {
+    ROS_WARN_NAMED("control", "ardrone_sim: flat trim ignored: the drone is not on the ground");
+  }
+  return true;
+}
+
+void SimNode::stepOnce()
+{
+  SensorSample sample;
+  DroneState truth;
+  std::vector<CameraFrame> frames;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (Event e : events_)
+    {
+      bool accepted = false;
+      switch (e)
+      {
+        case Event::kTakeoff:
+          accepted = sim_->takeoff();
+          break;
+        case Event::kLand:
+          accepted = sim_->land();
+          break;
+        case Event::kReset:
+          accepted = sim_->toggleEmergency();
+          break;
+      }
+      ROS_INFO_NAMED("control", "ardrone_sim: %s %s (now %s)", eventName(static_cast<int>(e)),
+                     accepted ? "accepted" : "ignored", toString(sim_->truth().flight_state));
+    }
+    events_.clear();
+    const double timeout = config_.node.cmd_vel_timeout_s;
+    if (timeout > 0.0 && have_command_ && !command_timed_out_ && sim_->time() - last_command_time_s_ > timeout)
+    {
+      sim_->setCommand(PilotCommand());
+      command_timed_out_ = true;
+      ROS_WARN_NAMED("cmd_vel", "ardrone_sim: no cmd_vel for %.2f s: hover", timeout);
+    }
+    sim_->step();
+    sample = sim_->sensors();
+    truth = sim_->truth();
+    frames = sim_->takeFrames();
+  }
+
+  const double t = truth.time_s;
+  const ros::Time stamp = toRosTime(t);
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp;
+  clock_pub_.publish(clock);
+
+  const NoiseParams& noise = config_.sim.noise;
+  if (t + kEps >= next_navdata_s_)
+  {
+    next_navdata_s_ = std::max(next_navdata_s_ + 1.0 / config_.node.navdata_rate_hz, t);
+    navdata_pub_.publish(toNavdataMsg(sample, stamp));
+    imu_pub_.publish(toImuMsg(sample, stamp, noise));
+    velocity_pub_.publish(toVelocityMsg(sample, stamp, noise));
+    if (sample.has_magnetometer && mag_pub_)
+    {
+      mag_pub_.publish(toMagneticFieldMsg(sample, stamp, noise));
+    }
+  }
+  if (sample.sonar_updated)
+  {
+    sonar_pub_.publish(toRangeMsg(sample, toRosTime(sample.sonar_time_s), config_.sim.sensors.sonar));
+  }
+  if (t + kEps >= next_truth_s_)
+  {
+    next_truth_s_ = std::max(next_truth_s_ + 1.0 / config_.node.ground_truth_rate_hz, t);
+    truth_pub_.publish(toOdometryMsg(truth, stamp));
+    if (config_.node.publish_ground_truth_tf)
+    {
+      tf_broadcaster_.sendTransform(toTransformMsg(truth.pose(), kMapFrame, kGroundTruthFrame, stamp));
+    }
+  }
+  for (const CameraFrame& f : frames)
+  {
+    const bool bottom = f.camera == CameraId::kBottom;
+    const char* frame_id = bottom ? kBottomCameraFrame : kFrontCameraFrame;
+    sensor_msgs::ImagePtr image = toImageMsg(f, frame_id);
+    sensor_msgs::CameraInfoPtr info = toCameraInfoMsg(sim_->camera(f.camera), image->header.stamp, frame_id);
+    (bottom ? bottom_pub_ : front_pub_).publish(image, info);
+  }
+}
+
+void SimNode::run()
+{
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  using Clock = std::chrono::steady_clock;
+  const double speed = config_.node.speed;
+  Clock::time_point wall_ref = Clock::now();
+  double sim_ref = sim_->time();
+  while (ros::ok())
+  {
+    stepOnce();
+    if (speed <= 0.0)
+    {
+      continue;
+    }
+    const double sim_now = sim_->time();
+    const Clock::time_point target = wall_ref + std::chrono::duration_cast<Clock::duration>(
+                                                    std::chrono::duration<double>((sim_now - sim_ref) / speed));
+    const Clock::time_point now = Clock::now();
+    if (target > now)
+    {
+      std::this_thread::sleep_until(target);
+    }
+    else if (now - target > std::chrono::milliseconds(500))
+    {
+      // Too far behind to catch up smoothly: restart the pacing instead of bursting.
+      ROS_WARN_THROTTLE_NAMED(10.0, "clock", "ardrone_sim: cannot keep up with speed %.2f; running slower", speed);
+      wall_ref = now;
+      sim_ref = sim_now;
+    }
+  }
+  spinner.stop();
+}
+
+}  // namespace ardrone_sim
