@@ -8,9 +8,13 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "ardrone_sim_node");
+  // Held here, so that a failing constructor does not destroy the last NodeHandle (which shuts
+  // ROS, and its logging, down before the FATAL below).
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   try
   {
-    ardrone_sim::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ardrone_sim::SimNode node(nh, pnh);
     node.run();
   }
   catch (const std::exception& e)

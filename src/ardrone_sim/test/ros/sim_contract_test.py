@@ -5,9 +5,11 @@ truth forward (+x of base_link) with the velocity topic agreeing within the nois
 rule for NaN and for a cmd_vel timeout, the camera services, landing and the emergency toggle.
 """
 import math
+import subprocess
 import threading
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 import tf2_ros
@@ -203,6 +205,20 @@ class SimContract(unittest.TestCase):
         self.wait_for(lambda: self.navdata().emergency, 1.0, "emergency after reset")
         self.send(self.reset, Empty(), 1)
         self.wait_for(lambda: not self.navdata().emergency, 1.0, "emergency cleared by a second reset")
+
+    def test_4_bad_parameters_are_fatal(self):
+        node = roslib.packages.find_node("ardrone_sim", "ardrone_sim_node")[0]
+        frames = "_frames_file:=" + rospy.get_param("~frames_file")
+        cases = [
+            (["_world_file:=/nonexistent/world.yaml", frames], "world file '/nonexistent/world.yaml': no such file"),
+            (["_world_file:=/nonexistent/world.yaml", frames, "_speed:=fast"], "key 'speed' must be a number"),
+            ([frames], "key 'world_file' is missing"),
+        ]
+        for i, (args, message) in enumerate(cases):
+            r = subprocess.run([node, "__name:=bad_sim_%d" % i] + args, capture_output=True, text=True, timeout=30)
+            self.assertNotEqual(r.returncode, 0, args)
+            self.assertIn("FATAL", r.stderr + r.stdout, args)
+            self.assertIn(message, r.stderr + r.stdout, args)
 
 
 if __name__ == "__main__":
