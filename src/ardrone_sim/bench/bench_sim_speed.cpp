@@ -100,17 +100,17 @@ std::pair<double, double> frameCost(int drone_model, const std::shared_ptr<const
                                       sim.mounts().T_base_bottom_camera, 60.0, p.noise, 1);
   ardrone_sim::FloorRenderer renderer(world, p.render);
   std::deque<Eigen::Isometry3d> history;
+  ardrone_sim::DroneState state = sim.truth();
   t0 = Clock::now();
   for (int i = 0; i < n; ++i)
   {
-    Eigen::Isometry3d pose = sim.truth().pose();
-    pose.translation().x() += 0.01 * i;  // 2 m/s at 200 Hz steps: visible blur
-    history.push_back(pose);
+    state.position_m.x() += 0.01;  // 2 m/s at 200 Hz steps: visible blur
+    history.push_back(state.pose());
     if (history.size() > 3)
     {
       history.pop_front();
     }
-    camera.step(i / 60.0, 0.005, true, history, &renderer);
+    camera.step(i / 60.0, 0.005, true, state, history, &renderer);
   }
   const double pipeline_ms = 1e3 * secondsSince(t0) / n;
   return {render_ms, pipeline_ms};

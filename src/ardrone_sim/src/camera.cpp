@@ -267,7 +267,7 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
   }
 }
 
-void CameraSimulator::step(double time_s, double step_s, bool active,
+void CameraSimulator::step(double time_s, double step_s, bool active, const DroneState& truth,
                            const std::deque<Eigen::Isometry3d>& T_world_base_history, FloorRenderer* renderer)
 {
   const double due_s = static_cast<double>(next_frame_index_) / fps_;
@@ -286,7 +286,8 @@ void CameraSimulator::step(double time_s, double step_s, bool active,
   {
     return;
   }
-  const Eigen::Isometry3d T_world_camera = T_world_base_history.back() * T_base_camera_;
+  const Eigen::Isometry3d T_world_camera =
+      visual_map::cameraPoseInWorld(truth.roll_rad, truth.pitch_rad, truth.yaw_rad, truth.position_m, T_base_camera_);
   CameraFrame frame;
   frame.camera = id_;
   frame.frame_number = frame_number_;

@@ -151,8 +151,8 @@ void Simulator::step()
   {
     pose_history_.pop_front();
   }
-  front_.step(truth.time_s, dt, cameraActive(CameraId::kFront), pose_history_, &renderer_);
-  bottom_.step(truth.time_s, dt, cameraActive(CameraId::kBottom), pose_history_, &renderer_);
+  front_.step(truth.time_s, dt, cameraActive(CameraId::kFront), truth, pose_history_, &renderer_);
+  bottom_.step(truth.time_s, dt, cameraActive(CameraId::kBottom), truth, pose_history_, &renderer_);
   front_.collect(truth.time_s, &delivered_);
   bottom_.collect(truth.time_s, &delivered_);
 
@@ -181,7 +181,8 @@ const visual_map::PinholeCamera& Simulator::camera(CameraId id) const
 Eigen::Isometry3d Simulator::cameraPose(CameraId id) const
 {
   const Eigen::Isometry3d& mount = id == CameraId::kFront ? mounts_.T_base_front_camera : mounts_.T_base_bottom_camera;
-  return motion_.state().pose() * mount;
+  const DroneState& s = motion_.state();
+  return visual_map::cameraPoseInWorld(s.roll_rad, s.pitch_rad, s.yaw_rad, s.position_m, mount);
 }
 
 void Simulator::render(CameraId id, cv::Mat* image_rgb)

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "ardrone_sim/motion_model.h"
 #include "ardrone_sim/noise.h"
 #include "ardrone_sim/random.h"
 #include "ardrone_sim/renderer.h"
@@ -68,10 +69,11 @@ public:
   CameraSimulator(CameraId id, const visual_map::PinholeCamera& camera, const Eigen::Isometry3d& T_base_camera,
                   double fps, const NoiseParams& noise, uint64_t seed);
 
-  // Called after every model step with the true base pose history (newest last, one per step of
-  // step_s); captures a frame when one is due and the camera is active.
-  void step(double time_s, double step_s, bool active, const std::deque<Eigen::Isometry3d>& T_world_base_history,
-            FloorRenderer* renderer);
+  // Called after every model step with the true state and the true base pose history (newest
+  // last, one per step of step_s, for the motion blur); captures a frame when one is due and
+  // the camera is active. The view is rendered at visual_map::cameraPoseInWorld of the state.
+  void step(double time_s, double step_s, bool active, const DroneState& truth,
+            const std::deque<Eigen::Isometry3d>& T_world_base_history, FloorRenderer* renderer);
   // Moves the frames whose delivery time has come (<= time_s) to `out`.
   void collect(double time_s, std::vector<CameraFrame>* out);
 

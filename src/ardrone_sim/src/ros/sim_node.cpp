@@ -110,7 +110,7 @@ void SimNode::cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg)
   last_command_time_s_ = sim_->time();
   if (command_timed_out_)
   {
-    ROS_INFO_NAMED("cmd_vel", "ardrone_sim: cmd_vel resumed");
+    ROS_INFO_THROTTLE_NAMED(1.0, "cmd_vel", "ardrone_sim: cmd_vel resumed");
     command_timed_out_ = false;
   }
 }
@@ -125,7 +125,7 @@ bool SimNode::toggleCamCallback(std_srvs::Empty::Request&, std_srvs::Empty::Resp
 {
   std::lock_guard<std::mutex> lock(mutex_);
   sim_->toggleCamera();
-  ROS_INFO_NAMED("video", "ardrone_sim: video channel %d", sim_->videoChannel());
+  ROS_INFO_THROTTLE_NAMED(0.5, "video", "ardrone_sim: video channel %d", sim_->videoChannel());
   return true;
 }
 
@@ -133,7 +133,8 @@ bool SimNode::setCamChannelCallback(ardrone_msgs::CamSelect::Request& req, ardro
 {
   std::lock_guard<std::mutex> lock(mutex_);
   sim_->setVideoChannel(req.channel);
-  ROS_INFO_NAMED("video", "ardrone_sim: video channel %d (requested %d)", sim_->videoChannel(), req.channel);
+  ROS_INFO_THROTTLE_NAMED(0.5, "video", "ardrone_sim: video channel %d (requested %d)", sim_->videoChannel(),
+                          req.channel);
   res.result = true;
   return true;
 }
@@ -143,11 +144,11 @@ bool SimNode::flatTrimCallback(std_srvs::Empty::Request&, std_srvs::Empty::Respo
   std::lock_guard<std::mutex> lock(mutex_);
   if (sim_->flatTrim())
   {
-    ROS_INFO_NAMED("control", "ardrone_sim: flat trim done");
+    ROS_INFO_THROTTLE_NAMED(0.5, "control", "ardrone_sim: flat trim done");
   }
   else
   {
-    ROS_WARN_NAMED("control", "ardrone_sim: flat trim ignored: the drone is not on the ground");
+    ROS_WARN_THROTTLE_NAMED(0.5, "control", "ardrone_sim: flat trim ignored: the drone is not on the ground");
   }
   return true;
 }
