@@ -178,6 +178,12 @@ MotionModel::MotionModel(const MotionParams& params, double x_m, double y_m, dou
       params_.battery_empty_voltage_v + frac * (params_.battery_full_voltage_v - params_.battery_empty_voltage_v);
 }
 
+void MotionModel::setParams(const MotionParams& params)
+{
+  params.validate();
+  params_ = params;
+}
+
 bool MotionModel::takeoff()
 {
   if (state_.flight_state != FlightState::kLanded || state_.battery_low)

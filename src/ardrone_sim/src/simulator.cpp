@@ -110,6 +110,12 @@ bool Simulator::toggleEmergency()
   return motion_.toggleEmergency();
 }
 
+void Simulator::setMotionParams(const MotionParams& params)
+{
+  motion_.setParams(params);
+  params_.motion = params;
+}
+
 bool Simulator::flatTrim()
 {
   return sensors_.flatTrim(motion_.state());

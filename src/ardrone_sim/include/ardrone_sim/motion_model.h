@@ -153,6 +153,9 @@ public:
   {
     return params_;
   }
+  // Replaces the parameters from the next step on (e.g. an AT*CONFIG of euler_angle_max); the
+  // state is kept. Throws std::invalid_argument (and keeps the old ones) if they are bad.
+  void setParams(const MotionParams& params);
 
 private:
   void updateAttitude(double dt_s);

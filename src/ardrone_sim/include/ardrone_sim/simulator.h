@@ -71,6 +71,9 @@ public:
   bool takeoff();
   bool land();
   bool toggleEmergency();
+  // New motion parameters from the next step on (the emulator's AT*CONFIG control keys); throws
+  // std::invalid_argument and keeps the old ones if they are bad.
+  void setMotionParams(const MotionParams& params);
   // /ardrone/flattrim: accepted on the ground only.
   bool flatTrim();
 

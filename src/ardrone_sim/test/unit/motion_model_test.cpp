@@ -285,6 +285,22 @@ TEST(MotionModel, BadCommandsNeitherCrashNorFlyAway)
   EXPECT_TRUE(m.state().position_m.allFinite());
 }
 
+// AT*CONFIG control:euler_angle_max at run time: the same s then asks for eq. 18 with the new
+// theta_max; bad parameters are refused and the old ones kept.
+TEST(MotionModel, ParamsChangeAtRunTime)
+{
+  MotionModel m = airborne();
+  MotionParams p = m.params();
+  p.euler_angle_max_rad = 0.21;
+  m.setParams(p);
+  run(&m, tilt(0.2), 8.0);
+  EXPECT_NEAR(m.state().headingVelocity().x(), 0.2967 * 0.2 * 0.21 * 180.0 / M_PI, 0.01);
+  MotionParams bad = p;
+  bad.mass_kg = 0.0;
+  EXPECT_THROW(m.setParams(bad), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(m.params().mass_kg, 1.0);
+}
+
 TEST(MotionModel, ParamsValidateNamesTheBadValue)
 {
   MotionParams p;
