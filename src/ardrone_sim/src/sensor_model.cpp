@@ -10,7 +10,7 @@ namespace ardrone_sim
 {
 namespace
 {
-// PWM of a motor in hover (0-255), and a motor's current model (A) as a function of PWM.
+// PWM of a motor in hover (0-255).
 constexpr double kHoverPwm = 165.0;
 
 double wrapAngle(double a)

@@ -1,7 +1,9 @@
 #include "ardrone_sim/sim_config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "validation.h"
 #include "yaml_reader.h"
