@@ -4,8 +4,11 @@
 // pipeline per frame (render + blur + white balance + noise), and the model + sensor step alone.
 // Prints a table and writes DIR/sim_speed.json.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -30,6 +33,14 @@ double secondsSince(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// CPU time of this thread (s): the cost on one core, whatever else the machine is running.
+double threadCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // A flight pattern: forward with a slow turn, then sideways, then hover, repeating.
 PilotCommand pattern(double t)
 {
@@ -47,7 +58,8 @@ PilotCommand pattern(double t)
 
 struct Run
 {
-  double realtime_factor = 0.0;
+  double realtime_factor = 0.0;      // sim s per wall s
+  double realtime_factor_cpu = 0.0;  // sim s per CPU s of this thread
   double frames = 0.0;
 };
 
@@ -64,6 +76,7 @@ Run fly(const SimParams& params, const std::shared_ptr<const ardrone_sim::World>
   const int steps = static_cast<int>(sim_seconds / params.step_s);
   Run run;
   const Clock::time_point t0 = Clock::now();
+  const double cpu0 = threadCpuSeconds();
   for (int i = 0; i < steps; ++i)
   {
     if (i % 20 == 0)
@@ -74,6 +87,7 @@ Run fly(const SimParams& params, const std::shared_ptr<const ardrone_sim::World>
     run.frames += static_cast<double>(sim.takeFrames().size());
   }
   run.realtime_factor = sim_seconds / secondsSince(t0);
+  run.realtime_factor_cpu = sim_seconds / (threadCpuSeconds() - cpu0);
   return run;
 }
 
@@ -90,18 +104,18 @@ std::pair<double, double> frameCost(int drone_model, const std::shared_ptr<const
   }
   const int n = 300;
   cv::Mat image;
-  Clock::time_point t0 = Clock::now();
+  double cpu0 = threadCpuSeconds();
   for (int i = 0; i < n; ++i)
   {
     sim.render(CameraId::kBottom, &image);
   }
-  const double render_ms = 1e3 * secondsSince(t0) / n;
+  const double render_ms = 1e3 * (threadCpuSeconds() - cpu0) / n;
   ardrone_sim::CameraSimulator camera(CameraId::kBottom, sim.camera(CameraId::kBottom),
                                       sim.mounts().T_base_bottom_camera, 60.0, p.noise, 1);
   ardrone_sim::FloorRenderer renderer(world, p.render);
   std::deque<Eigen::Isometry3d> history;
   ardrone_sim::DroneState state = sim.truth();
-  t0 = Clock::now();
+  cpu0 = threadCpuSeconds();
   for (int i = 0; i < n; ++i)
   {
     state.position_m.x() += 0.01;  // 2 m/s at 200 Hz steps: visible blur
@@ -112,7 +126,7 @@ std::pair<double, double> frameCost(int drone_model, const std::shared_ptr<const
     }
     camera.step(i / 60.0, 0.005, true, state, history, &renderer);
   }
-  const double pipeline_ms = 1e3 * secondsSince(t0) / n;
+  const double pipeline_ms = 1e3 * (threadCpuSeconds() - cpu0) / n;
   return {render_ms, pipeline_ms};
 }
 }  // namespace
@@ -159,6 +173,7 @@ int main(int argc, char** argv)
     const std::pair<double, double> cost = frameCost(model, world);
     const std::string size = model == 1 ? "176x144" : "320x240";
     figures.emplace_back("realtime_factor_60fps_" + size, run.realtime_factor);
+    figures.emplace_back("realtime_factor_cpu_60fps_" + size, run.realtime_factor_cpu);
     figures.emplace_back("frames_per_sim_s_" + size, run.frames / 30.0);
     figures.emplace_back("render_ms_" + size, cost.first);
     figures.emplace_back("camera_pipeline_ms_" + size, cost.second);
@@ -166,8 +181,8 @@ int main(int argc, char** argv)
   SimParams no_camera;
   no_camera.bottom_camera.fps = 0.1;
   const Run model_only = fly(no_camera, world, 60.0);
-  figures.emplace_back("realtime_factor_model_and_sensors", model_only.realtime_factor);
-  figures.emplace_back("step_us_model_and_sensors", 1e6 * 0.005 / model_only.realtime_factor);
+  figures.emplace_back("realtime_factor_cpu_model_and_sensors", model_only.realtime_factor_cpu);
+  figures.emplace_back("step_us_model_and_sensors", 1e6 * 0.005 / model_only.realtime_factor_cpu);
 
   std::printf("%-40s %12s\n", "figure", "value");
   for (const auto& f : figures)
@@ -183,10 +198,12 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "bench_sim_speed: cannot write %s\n", path.c_str());
     return 1;
   }
-  json << "{\n  \"description\": \"ardrone_sim core on one thread over the gym world, all noise on: sim seconds per "
-          "wall second with the bottom camera at 60 fps (goal >= 20), frames delivered per sim second (60 minus "
-          "drops), render time per frame (floor warp + boxes) and the whole camera pipeline (render, blur, white "
-          "balance, noise), and the 200 Hz model + sensor step without camera\",\n";
+  json
+      << "{\n  \"description\": \"ardrone_sim core on one thread over the gym world, all noise on: sim seconds per "
+         "wall second and per CPU second of the thread (*_cpu: the cost on one core, independent of the load) with the "
+         "bottom camera at 60 fps (goal >= 20), frames delivered per sim second (60 minus drops), CPU time per frame "
+         "of the render (floor warp + boxes) and of the whole camera pipeline (render, blur, white balance, noise), "
+         "and of the 200 Hz model + sensor step without camera\",\n";
   json << "  \"units\": \"x real time for realtime_factor_*, frames per sim s, ms per frame for *_ms, us per step\"";
   for (const auto& f : figures)
   {

@@ -147,11 +147,16 @@ CameraSimulator::CameraSimulator(CameraId id, const visual_map::PinholeCamera& c
     // A table of noise values four frames long; each frame reads it from a random offset.
     const std::size_t frame_bytes =
         static_cast<std::size_t>(camera_.intrinsics().width_px) * camera_.intrinsics().height_px * 3;
-    noise_table_.resize(4 * frame_bytes);
+    const int n = static_cast<int>(4 * frame_bytes);
+    noise_positive_ = cv::Mat::zeros(1, n, CV_8U);
+    noise_negative_ = cv::Mat::zeros(1, n, CV_8U);
     Rng table_rng = image_rng_.split();
-    for (int8_t& v : noise_table_)
+    uint8_t* pos = noise_positive_.ptr<uint8_t>(0);
+    uint8_t* neg = noise_negative_.ptr<uint8_t>(0);
+    for (int i = 0; i < n; ++i)
     {
-      v = static_cast<int8_t>(std::clamp(std::lround(noise_.image.sigma * table_rng.gaussian()), -127L, 127L));
+      const long v = std::clamp(std::lround(noise_.image.sigma * table_rng.gaussian()), -255L, 255L);  // NOLINT
+      (v >= 0 ? pos[i] : neg[i]) = static_cast<uint8_t>(std::abs(v));
     }
   }
 }
@@ -179,47 +184,61 @@ Eigen::Vector2d CameraSimulator::blurVector(const Eigen::Isometry3d& T_world_cam
 void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, cv::Mat* image)
 {
   const NoiseParams& nz = noise_;
+  const int w = image->cols;
+  const int h = image->rows;
   const double length = blur_px.norm();
   if (nz.on(nz.motion_blur.enabled) && length >= 0.5 && std::isfinite(length))
   {
-    const double clamped = std::min(length, 40.0);
-    const Eigen::Vector2d b = blur_px * (clamped / length);
-    const int half = static_cast<int>(std::ceil(0.5 * clamped));
-    const int size = 2 * half + 1;
-    cv::Mat kernel = cv::Mat::zeros(size, size, CV_32F);
-    const int samples = std::max(8, static_cast<int>(4 * std::ceil(clamped)));
+    // The exposure integrates the image along the motion: the mean of the image shifted to
+    // ceil(L) + 1 evenly spaced points of the segment [-b/2, b/2] (integer offsets).
+    const Eigen::Vector2d b = blur_px * (std::min(length, 40.0) / length);
+    const int samples = std::max(2, static_cast<int>(std::ceil(b.norm())) + 1);
+    std::vector<cv::Point> offsets;
+    int pad = 0;
     for (int i = 0; i < samples; ++i)
     {
-      const double t = (i + 0.5) / samples - 0.5;
-      const double x = half + t * b.x();
-      const double y = half + t * b.y();
-      const int x0 = static_cast<int>(std::floor(x));
-      const int y0 = static_cast<int>(std::floor(y));
-      const double fx = x - x0;
-      const double fy = y - y0;
-      for (int dy = 0; dy < 2; ++dy)
+      const double t = static_cast<double>(i) / (samples - 1) - 0.5;
+      const cv::Point o(static_cast<int>(std::lround(t * b.x())), static_cast<int>(std::lround(t * b.y())));
+      pad = std::max({pad, std::abs(o.x), std::abs(o.y)});
+      offsets.push_back(o);
+    }
+    cv::copyMakeBorder(*image, padded_, pad, pad, pad, pad, cv::BORDER_REFLECT_101);
+    accumulator_.create(h, w, CV_32FC3);
+    accumulator_.setTo(cv::Scalar::all(0.0));
+    for (const cv::Point& o : offsets)
+    {
+      cv::accumulate(padded_(cv::Rect(pad + o.x, pad + o.y, w, h)), accumulator_);
+    }
+    accumulator_.convertTo(*image, CV_8U, 1.0 / samples);
+  }
+
+  // White balance (per-channel gains as lookup tables) and pixel noise, in one pass.
+  uint8_t lut[3][256];
+  const bool balance = nz.on(nz.white_balance.enabled);
+  if (balance)
+  {
+    // Channel means from every fourth pixel of every fourth row.
+    double sum[3] = {0.0, 0.0, 0.0};
+    int count = 0;
+    for (int r = 0; r < h; r += 4)
+    {
+      const uint8_t* p = image->ptr<uint8_t>(r);
+      for (int u = 0; u < w; u += 4)
       {
-        for (int dx = 0; dx < 2; ++dx)
-        {
-          const int xi = std::clamp(x0 + dx, 0, size - 1);
-          const int yi = std::clamp(y0 + dy, 0, size - 1);
-          kernel.at<float>(yi, xi) += static_cast<float>((dx ? fx : 1.0 - fx) * (dy ? fy : 1.0 - fy));
-        }
+        sum[0] += p[3 * u];
+        sum[1] += p[3 * u + 1];
+        sum[2] += p[3 * u + 2];
+        ++count;
       }
     }
-    kernel /= cv::sum(kernel)[0];
-    cv::filter2D(*image, *image, -1, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
-  }
-  if (nz.on(nz.white_balance.enabled))
-  {
-    const cv::Scalar mean = cv::mean(*image);
+    const cv::Vec3d mean(sum[0] / count, sum[1] / count, sum[2] / count);
     const double lum = (mean[0] + mean[1] + mean[2]) / 3.0;
     if (mean[0] >= 1.0 && mean[1] >= 1.0 && mean[2] >= 1.0)
     {
       cv::Vec3d target;
-      for (int c = 0; c < 3; ++c)
+      for (int ch = 0; ch < 3; ++ch)
       {
-        target[c] = std::clamp(std::pow(lum / mean[c], nz.white_balance.strength), 0.5, 2.0);
+        target[ch] = std::clamp(std::pow(lum / mean[ch], nz.white_balance.strength), 0.5, 2.0);
       }
       if (!gains_initialised_)
       {
@@ -232,8 +251,6 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
         gains_ += alpha * (target - gains_);
       }
     }
-    // Per-channel gains through lookup tables (saturating; cheaper than a float multiply).
-    uint8_t lut[3][256];
     for (int ch = 0; ch < 3; ++ch)
     {
       for (int v = 0; v < 256; ++v)
@@ -241,10 +258,13 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
         lut[ch][v] = cv::saturate_cast<uint8_t>(v * gains_[ch]);
       }
     }
-    for (int r = 0; r < image->rows; ++r)
+  }
+  if (balance)
+  {
+    for (int r = 0; r < h; ++r)
     {
       uint8_t* p = image->ptr<uint8_t>(r);
-      for (int u = 0; u < image->cols; ++u, p += 3)
+      for (int u = 0; u < w; ++u, p += 3)
       {
         p[0] = lut[0][p[0]];
         p[1] = lut[1][p[1]];
@@ -252,18 +272,15 @@ void CameraSimulator::applyEffects(const Eigen::Vector2d& blur_px, double dt_s, 
       }
     }
   }
-  if (!noise_table_.empty())
+  if (!noise_positive_.empty() && image->isContinuous())
   {
-    const std::size_t bytes = image->total() * 3;
-    const std::size_t span = noise_table_.size() - bytes;
-    const std::size_t offset = static_cast<std::size_t>(image_rng_.uniform() * static_cast<double>(span));
-    const int8_t* noise = noise_table_.data() + offset;
-    uint8_t* data = image->ptr<uint8_t>(0);
-    for (std::size_t i = 0; i < bytes; ++i)
-    {
-      const int v = static_cast<int>(data[i]) + noise[i];
-      data[i] = static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
-    }
+    // Saturating add of the positive and subtraction of the negative part: the same as adding
+    // the signed noise, since only one of them is non-zero per value.
+    const int bytes = static_cast<int>(image->total() * 3);
+    const int offset = static_cast<int>(image_rng_.uniform() * static_cast<double>(noise_positive_.cols - bytes));
+    cv::Mat flat = image->reshape(1, 1);
+    cv::add(flat, noise_positive_.colRange(offset, offset + bytes), flat);
+    cv::subtract(flat, noise_negative_.colRange(offset, offset + bytes), flat);
   }
 }
 

@@ -112,9 +112,10 @@ private:
   Eigen::Isometry3d T_base_camera_;
   double fps_;
   NoiseParams noise_;
-  Rng video_rng_;  // drops and latency jitter
-  Rng image_rng_;  // noise-table offsets
-  std::vector<int8_t> noise_table_;
+  Rng video_rng_;           // drops and latency jitter
+  Rng image_rng_;           // noise-table offsets
+  cv::Mat noise_positive_;  // 1 x N CV_8U: max(noise, 0); a frame reads N / 4 of it from an offset
+  cv::Mat noise_negative_;  // max(-noise, 0)
   uint64_t next_frame_index_ = 0;
   uint32_t frame_number_ = 0;
   double last_capture_s_ = -1.0;
@@ -122,6 +123,8 @@ private:
   bool gains_initialised_ = false;
   cv::Vec3d gains_{1.0, 1.0, 1.0};
   std::deque<CameraFrame> pending_;
+  cv::Mat padded_;  // motion-blur work buffers
+  cv::Mat accumulator_;
 };
 
 }  // namespace ardrone_sim
