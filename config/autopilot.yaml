@@ -37,6 +37,8 @@ follower:
   landed_altitude_m: 0.12           # on the ground below this altitude, m; default 0.12
   landing_timeout_s: 15.0           # done this long after "land" even without a landed signal, s; default 15
   final_hold_s: 1.0                 # hold at the last waypoint at least this long before landing, s; default 1
+  settle_speed_mps: 0.05            # ... and until slower than this and within acceptance_radius_m, m/s; default 0.05
+  settle_timeout_s: 10.0            # ... but land at most this long after final_hold_s, s; default 10
 
 # Velocity-tracking controller. cmd_vel's linear.x/y are tilt set-points (fractions of the
 # drone's euler_angle_max), so the controller inverts eq. 18 (v = 0.2967 s theta_max) as a
@@ -45,7 +47,7 @@ follower:
 controller:
   speed_per_tilt_mps: 8.901   # steady speed per unit tilt, m/s: 0.2967 * euler_angle_max in deg; 30 deg
                               # (the paper, the simulator) gives 8.901; a drone set to 12 deg needs 3.56; default 8.901
-  velocity_kp: 1.0            # extra velocity set-point per m/s of velocity error (dimensionless); default 1.0
+  velocity_kp: 3.0            # extra velocity set-point per m/s of velocity error (dimensionless); default 3.0
   velocity_ki: 0.5            # extra velocity set-point per m of integrated velocity error, 1/s; default 0.5
   integral_limit_mps: 0.3     # cap on the integral term, m/s; default 0.3
   max_tilt: 0.25              # |tilt| limit, fraction of euler_angle_max (0..1]; default 0.25

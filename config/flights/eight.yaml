@@ -17,7 +17,7 @@
 name: eight
 description: Dijkshoorn and Visser (2011) Figure 10 8-shape over the gym landmarks A-G
 closed: true
-defaults: {z: 0.8, yaw: 0.0, speed: 0.5, hold: 0.0}
+defaults: {z: 0.8, yaw: 0.0, speed: 0.45, hold: 0.0}
 waypoints:
   - {name: A, x: 0.0, y: 1.0}
   - {name: B, x: -6.0, y: 1.0}

@@ -84,7 +84,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_autopilot_ros PRIVATE ${OUR_WARNINGS})
 
   find_package(rostest REQUIRED)
-  # Node contract without a simulator.
+  # Node contract without a simulator, then one full 8-shape on the simulator (4x real time).
   add_rostest(test/ros/refuse_flight.test DEPENDENCIES autopilot_node)
   add_rostest(test/ros/pose_loss.test DEPENDENCIES autopilot_node)
+  add_rostest(test/ros/eight_shape.test DEPENDENCIES autopilot_node)
 endif()

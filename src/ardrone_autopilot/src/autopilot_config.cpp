@@ -114,6 +114,8 @@ std::vector<ParamSpec> paramTable(AutopilotConfig* c)
       {"follower/landed_altitude_m", false, &c->follower.landed_altitude_m},
       {"follower/landing_timeout_s", false, &c->follower.landing_timeout_s},
       {"follower/final_hold_s", false, &c->follower.final_hold_s},
+      {"follower/settle_speed_mps", false, &c->follower.settle_speed_mps},
+      {"follower/settle_timeout_s", false, &c->follower.settle_timeout_s},
       {"controller/speed_per_tilt_mps", false, &c->controller.speed_per_tilt_mps},
       {"controller/velocity_kp", false, &c->controller.velocity_kp},
       {"controller/velocity_ki", false, &c->controller.velocity_ki},

@@ -47,6 +47,11 @@ void FollowerParams::validate() const
   {
     throw std::invalid_argument("follower params: final_hold_s must be a finite number >= 0");
   }
+  requirePositive(settle_speed_mps, "settle_speed_mps");
+  if (!(std::isfinite(settle_timeout_s) && settle_timeout_s >= 0.0))
+  {
+    throw std::invalid_argument("follower params: settle_timeout_s must be a finite number >= 0");
+  }
   if (!(pose_loss_land_s > pose_timeout_s))
   {
     throw std::invalid_argument("follower params: pose_loss_land_s must be greater than pose_timeout_s");
@@ -301,10 +306,20 @@ FollowerOutput WaypointFollower::update(double now_s)
   {
     if (last)
     {
-      enter(FollowerState::kLanding, now_s);
-      return update(now_s);
+      // Land only once settled over the last waypoint: the drone's own hover during the descent
+      // brakes slowly, so a drone still moving would drift off the spot.
+      const bool settled = pose_.v_map_mps.head<2>().norm() < params_.settle_speed_mps &&
+                           (xy(w) - pose_.p_map_m.head<2>()).norm() < params_.acceptance_radius_m;
+      if (settled || now_s >= hold_until_s_ + params_.settle_timeout_s)
+      {
+        enter(FollowerState::kLanding, now_s);
+        return update(now_s);
+      }
     }
-    advance(now_s);
+    else
+    {
+      advance(now_s);
+    }
   }
 
   const Waypoint& target = path_[target_];

@@ -25,6 +25,8 @@ struct FollowerParams
   double landed_altitude_m = 0.12;           // on the ground below this altitude
   double landing_timeout_s = 15.0;           // done after this long even without a landed signal
   double final_hold_s = 1.0;                 // hold at the last waypoint at least this long
+  double settle_speed_mps = 0.05;            // ... and until slower than this (and within the radius)
+  double settle_timeout_s = 10.0;            // ... but land at most this long after final_hold_s
 
   void validate() const;
 };
