@@ -10,7 +10,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 # (file, ignore unset args): includes have required args that their parents give.
 FILES = [
+    (os.path.join(SUITE, "launch", "sim.launch"), False),
     (os.path.join(SUITE, "launch", "record.launch"), False),
+    (os.path.join(SUITE, "launch", "include", "sim_simulator.launch"), True),
     (os.path.join(SUITE, "launch", "include", "autopilot.launch"), True),
     (os.path.join(SUITE, "launch", "include", "record_run.launch"), True),
     (os.path.join(HERE, "..", "ros", "supervisor.launch"), True),
