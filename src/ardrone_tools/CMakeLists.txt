@@ -30,6 +30,10 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 add_executable(motion_validation src/tools/motion_validation_main.cpp)
 target_link_libraries(motion_validation ${PROJECT_NAME}_core)
 target_compile_options(motion_validation PRIVATE ${OUR_WARNINGS})
+# The simulator's shipped configuration, validated by default.
+get_filename_component(ARDRONE_TOOLS_SUITE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+target_compile_definitions(motion_validation PRIVATE
+  ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
 catkin_install_python(PROGRAMS scripts/run_supervisor scripts/validate_motion_model
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -46,6 +50,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_motion_validation test/unit/motion_validation_test.cpp test/unit/test_main.cpp)
   target_link_libraries(test_motion_validation ${PROJECT_NAME}_core)
   target_compile_options(test_motion_validation PRIVATE ${OUR_WARNINGS})
+  target_compile_definitions(test_motion_validation PRIVATE
+    ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
   # on a free port), and roslaunch's file check of the suite-level launch files (the

@@ -6,17 +6,23 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
+#include <yaml-cpp/yaml.h>
+
+#include "ardrone_sim/sim_config.h"
 #include "ardrone_tools/motion_validation.h"
 
 namespace
 {
 void usage()
 {
-  std::cerr << "usage: motion_validation --out DIR [--hover-runs N] [--seed N] [--quiet]\n"
+  std::cerr << "usage: motion_validation --out DIR [--sim-config FILE] [--hover-runs N] [--seed N] [--quiet]\n"
                "Runs the paper's section 4.1 validation (Table 1, Figure 9, hover statistics) on the\n"
-               "simulator's motion and sensor model; writes DIR/motion_validation.json and\n"
-               "DIR/fig9_velocity.csv and prints the paper's figures beside the simulator's.\n";
+               "simulator's motion and sensor model as configured in FILE (default: the suite's\n"
+               "config/sim.yaml; 'defaults' = the model's built-in values); writes\n"
+               "DIR/motion_validation.json and DIR/fig9_velocity.csv and prints the paper's figures\n"
+               "beside the simulator's.\n";
 }
 
 bool writeFile(const std::filesystem::path& path, const std::string& text)
@@ -57,6 +63,7 @@ bool parseInt(const char* text, int64_t min, int64_t* out)
 int main(int argc, char** argv)
 {
   std::string out_dir;
+  std::string sim_config = ARDRONE_TOOLS_SIM_CONFIG;
   ardrone_tools::MotionValidationParams params;
   bool quiet = false;
   for (int i = 1; i < argc; ++i)
@@ -66,6 +73,10 @@ int main(int argc, char** argv)
     if (arg == "--out" && i + 1 < argc)
     {
       out_dir = argv[++i];
+    }
+    else if (arg == "--sim-config" && i + 1 < argc)
+    {
+      sim_config = argv[++i];
     }
     else if (arg == "--hover-runs" && i + 1 < argc && parseInt(argv[i + 1], 1, &value))
     {
@@ -102,8 +113,31 @@ int main(int argc, char** argv)
   }
   try
   {
-    const ardrone_sim::SimParams sim;
+    ardrone_sim::SimParams sim;
+    if (sim_config != "defaults")
+    {
+      std::vector<std::string> unknown;
+      YAML::Node root;
+      try
+      {
+        root = YAML::LoadFile(sim_config);
+      }
+      catch (const YAML::Exception& e)
+      {
+        std::cerr << "motion_validation: cannot read " << sim_config << ": " << e.what() << "\n";
+        return 1;
+      }
+      sim = ardrone_sim::simConfigFromYaml(root, &unknown).sim;
+      for (const std::string& key : unknown)
+      {
+        std::cerr << "motion_validation: " << sim_config << ": unknown key '" << key << "' ignored\n";
+      }
+    }
     const ardrone_tools::MotionValidationResult result = ardrone_tools::runMotionValidation(sim, params);
+    if (!quiet)
+    {
+      std::cout << "simulator model: " << (sim_config == "defaults" ? "built-in defaults" : sim_config) << "\n\n";
+    }
     if (!quiet)
     {
       std::cout << ardrone_tools::summaryTable(result);

@@ -1,8 +1,11 @@
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include "ardrone_sim/sim_config.h"
 #include "ardrone_tools/motion_validation.h"
 
 namespace ardrone_tools
@@ -11,10 +14,16 @@ namespace
 {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-// One full run with the simulator's default model, shared by the tests below.
+// One full run with the simulator as shipped (config/sim.yaml), shared by the tests below.
 const MotionValidationResult& result()
 {
-  static const MotionValidationResult r = runMotionValidation(ardrone_sim::SimParams(), MotionValidationParams());
+  static const MotionValidationResult r = []
+  {
+    std::vector<std::string> unknown;
+    const ardrone_sim::SimConfig config =
+        ardrone_sim::simConfigFromYaml(YAML::LoadFile(ARDRONE_TOOLS_SIM_CONFIG), &unknown);
+    return runMotionValidation(config.sim, MotionValidationParams());
+  }();
   return r;
 }
 
