@@ -67,9 +67,17 @@ surface_drift_mps: 0.0005
 # Standard deviations used when a message has no usable covariance (all zeros, or -1 in element 0; zero
 # variances are also replaced): body velocity (m/s, default 0.05), roll and pitch (rad, default 0.01),
 # onboard yaw (rad, default 0.01), accelerometer (m/s^2, default 1.5: large, the paper finds it
-# unreliable), sonar range (m, default 0.02; sensor_msgs/Range has no covariance, so always this), fix
+# unreliable; this is also a floor on the variance the messages claim, since a tilt error of a few mrad
+# alone makes gravity look like 0.05 m/s^2 of acceleration), sonar range (m, default 0.02; sensor_msgs/Range has no covariance, so always this), fix
 # x and y (m, default 0.05), fix yaw (rad, default 0.03).
 velocity_sigma_mps: 0.05
+# Correlation time of the horizontal velocity error (s). The onboard optical-flow velocity is filtered on
+# the drone, so its error is far from white; each horizontal velocity variance is inflated by
+# (1 + phi) / (1 - phi), phi = exp(-dt / tau) (about 1 + 2 tau / dt), dt the interval between velocity
+# messages: the white noise with the same low-frequency power, so that the integrated position gets the
+# uncertainty it really has (and fixes their proper weight). 0 = white noise. Default: 0.05 (the
+# simulator's calibrated error model).
+velocity_xy_correlation_s: 0.05
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
 accel_sigma_mps2: 1.5

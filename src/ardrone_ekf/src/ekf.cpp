@@ -502,6 +502,12 @@ UpdateResult Ekf::updateAccel(FilterState& s, const AccelMeasurement& m, double 
   {
     return result;
   }
+  // The accelerometer is unreliable (paper, 3.2): whatever the message claims, its variance is at least
+  // accel_sigma_mps2^2 (an onboard tilt error of a few mrad alone makes g look like 0.05 m/s^2 of motion).
+  for (int i = 0; i < sel.count; ++i)
+  {
+    sel.R(i, i) = std::max(sel.R(i, i), params_.accel_sigma_mps2 * params_.accel_sigma_mps2);
+  }
   // Specific force in base_link: f = R^T (a + g z).
   const double r = s.x(kRoll), p = s.x(kPitch), y = s.x(kYaw);
   const Eigen::Matrix3d R = rotationFromRpy(r, p, y);
@@ -549,6 +555,24 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
   if (sel.count == 0)
   {
     return result;
+  }
+  // Correlated horizontal error: inflate to the white noise of the same low-frequency power.
+  const double interval_s = s.last_velocity_stamp_s >= 0.0 && s.stamp_s > s.last_velocity_stamp_s
+                                ? std::min(0.1, std::max(1e-3, s.stamp_s - s.last_velocity_stamp_s))
+                                : 0.005;
+  s.last_velocity_stamp_s = s.stamp_s;
+  // Sum of the autocorrelation of a first-order Gauss-Markov error sampled every interval_s:
+  // (1 + phi) / (1 - phi), phi = exp(-interval / tau), about 1 + 2 tau / interval.
+  const double phi =
+      params_.velocity_xy_correlation_s > 0.0 ? std::exp(-interval_s / params_.velocity_xy_correlation_s) : 0.0;
+  const double inflation = (1.0 + phi) / (1.0 - phi);
+  for (int i = 0; i < sel.count; ++i)
+  {
+    for (int j = 0; j < sel.count; ++j)
+    {
+      const double fi = sel.slot[i] < 2 ? inflation : 1.0, fj = sel.slot[j] < 2 ? inflation : 1.0;
+      sel.R(i, j) *= std::sqrt(fi * fj);
+    }
   }
   const Eigen::Vector3d v = s.x.segment<3>(kVx);
   Eigen::Vector3d v_pred;

@@ -78,6 +78,7 @@ void EkfParams::validate() const
   requireNonNegative("yaw_offset_drift_radps", yaw_offset_drift_radps);
   requireNonNegative("surface_drift_mps", surface_drift_mps);
   requirePositive("velocity_sigma_mps", velocity_sigma_mps);
+  requireNonNegative("velocity_xy_correlation_s", velocity_xy_correlation_s);
   requirePositive("tilt_sigma_rad", tilt_sigma_rad);
   requirePositive("imu_yaw_sigma_rad", imu_yaw_sigma_rad);
   requirePositive("accel_sigma_mps2", accel_sigma_mps2);

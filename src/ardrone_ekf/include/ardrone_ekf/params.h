@@ -38,8 +38,15 @@ struct EkfParams
   // Measurement standard deviations used when a message carries no usable covariance
   // (all zeros, or -1 in element 0). A variance at or above unused_variance is "not measured".
   double velocity_sigma_mps = 0.05;
+  // Correlation time of the horizontal velocity error (s): the onboard optical-flow estimate is filtered,
+  // so its error is not white. Each horizontal velocity variance is inflated by (1 + phi) / (1 - phi),
+  // phi = exp(-dt / tau) (about 1 + 2 tau / dt), dt the interval between velocity messages: white noise of
+  // the same low-frequency power, so that integrated positions get the right uncertainty. 0 = white.
+  double velocity_xy_correlation_s = 0.05;
   double tilt_sigma_rad = 0.01;
   double imu_yaw_sigma_rad = 0.01;
+  // The accelerometer's sigma is also a floor on the variance its messages claim (the paper's
+  // unreliable accelerometer; an onboard tilt error makes gravity look like motion).
   double accel_sigma_mps2 = 1.5;
   double sonar_sigma_m = 0.02;
   double pose_sigma_xy_m = 0.05;
@@ -131,6 +138,7 @@ void forEachParam(EkfParams& p, Visitor&& v)
   v("yaw_offset_drift_radps", p.yaw_offset_drift_radps);
   v("surface_drift_mps", p.surface_drift_mps);
   v("velocity_sigma_mps", p.velocity_sigma_mps);
+  v("velocity_xy_correlation_s", p.velocity_xy_correlation_s);
   v("tilt_sigma_rad", p.tilt_sigma_rad);
   v("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad);
   v("accel_sigma_mps2", p.accel_sigma_mps2);

@@ -49,6 +49,8 @@ struct FilterState
   // Per sensor input (imu, accel, velocity, sonar): stamp of the first of the current run of gate
   // rejections, or a negative value when the last one passed.
   std::array<double, 4> rejected_since_s{{-1.0, -1.0, -1.0, -1.0}};
+  // Stamp of the last velocity measurement (negative: none yet), for its correlation correction.
+  double last_velocity_stamp_s = -1.0;
 
   Eigen::Vector3d position() const
   {

@@ -95,6 +95,9 @@ std::vector<Measurement> simulate(const Trajectory& trajectory, double t0, doubl
 
   std::vector<Measurement> out;
   double yaw_offset = noise.yaw_offset0_rad;
+  // Horizontal velocity error: first-order Gauss-Markov with the stationary sigma (white if tau = 0).
+  const double phi = noise.velocity_correlation_s > 0.0 ? std::exp(-dt / noise.velocity_correlation_s) : 0.0;
+  Eigen::Vector2d velocity_error = Eigen::Vector2d::Zero();
   const int64_t steps = std::llround((t1 - t0) / dt);
   for (int64_t k = 0; k <= steps; ++k)
   {
@@ -131,8 +134,13 @@ std::vector<Measurement> simulate(const Trajectory& trajectory, double t0, doubl
     VelocityMeasurement vel;
     vel.stamp_s = t;
     const double c = std::cos(tr.rpy(2)), s = std::sin(tr.rpy(2));
-    vel.velocity_mps << c * tr.v.x() + s * tr.v.y() + n(noise.velocity_sigma_mps),
-        -s * tr.v.x() + c * tr.v.y() + n(noise.velocity_sigma_mps), tr.v.z() + n(noise.velocity_sigma_mps);
+    for (int i = 0; i < 2; ++i)
+    {
+      velocity_error(i) = k == 0 ? n(noise.velocity_sigma_mps)
+                                 : phi * velocity_error(i) + std::sqrt(1.0 - phi * phi) * n(noise.velocity_sigma_mps);
+    }
+    vel.velocity_mps << c * tr.v.x() + s * tr.v.y() + velocity_error(0),
+        -s * tr.v.x() + c * tr.v.y() + velocity_error(1), tr.v.z() + n(noise.velocity_sigma_mps);
     vel.cov = Eigen::Matrix3d::Identity() * sq(noise.velocity_sigma_mps);
     out.emplace_back(vel);
 
@@ -168,6 +176,7 @@ EkfParams paramsFor(const Noise& noise, const Rates& rates)
 {
   EkfParams p;
   p.velocity_sigma_mps = noise.velocity_sigma_mps;
+  p.velocity_xy_correlation_s = noise.velocity_correlation_s;
   p.tilt_sigma_rad = noise.tilt_sigma_rad;
   p.imu_yaw_sigma_rad = noise.yaw_sigma_rad;
   p.accel_sigma_mps2 = noise.accel_sigma_mps2;

@@ -42,6 +42,8 @@ struct Noise
 {
   bool enabled = false;
   double velocity_sigma_mps = 0.03;
+  // Correlation time of the horizontal velocity error (first-order Gauss-Markov; 0 = white).
+  double velocity_correlation_s = 0.0;
   double tilt_sigma_rad = 0.004;
   double yaw_sigma_rad = 0.004;
   double gyro_sigma_radps = 0.02;  // per sample

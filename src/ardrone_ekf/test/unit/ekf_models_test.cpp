@@ -236,6 +236,12 @@ TEST(Accel, LevelHoverReadingGravityLeavesAccelerationZero)
   const double gain = 0.25 / (0.25 + 9.80665 * 9.80665 * 0.0025 + 2.25);
   EXPECT_NEAR(t.x(kAx), gain * std::cos(0.3), 1e-9);
   EXPECT_NEAR(t.x(kAy), gain * std::sin(0.3), 1e-9);
+  // A message claiming a precise accelerometer (0.1 m/s^2) still gets the 1.5 m/s^2 floor.
+  AccelMeasurement precise = m;
+  precise.cov = Eigen::Matrix3d::Identity() * 0.01;
+  FilterState u = ekf.initialState(0.0);
+  ASSERT_EQ(ekf.update(u, precise).outcome, Outcome::kApplied);
+  EXPECT_NEAR(u.x(kAx), gain * std::cos(0.3), 1e-9);
 }
 
 TEST(Sonar, TiltedBeamAndMountAreCompensated)

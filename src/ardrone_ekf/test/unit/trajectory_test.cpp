@@ -168,6 +168,61 @@ TEST(FigureEight, NoisyRunsAreConsistentNeesInsideTheChiSquareBand)
   EXPECT_GE(fraction, 0.90);
 }
 
+// Dead reckoning with a correlated velocity error (first-order Gauss-Markov, tau = 50 ms, as the onboard
+// optical-flow estimate): with velocity_xy_correlation_s = tau the horizontal position NEES (2 dof) over
+// N = 20 runs of 30 s stays in its 95% band [24.43, 59.34] / 20 = [1.22, 2.97]; treating the same
+// noise as white makes the filter overconfident by about the factor 2 tau / dt = 20 (3x above the band).
+TEST(FigureEight, CorrelatedVelocityNoiseIsAccountedFor)
+{
+  constexpr int kRuns = 20;
+  const double lo = 24.43 / kRuns, hi = 59.34 / kRuns;
+  const auto traj = synthetic::figureEight();
+  const Truth start = traj(kT0);
+  const auto meanNees = [&](double filter_tau_s)
+  {
+    double sum = 0.0;
+    int count = 0;
+    for (int run = 0; run < kRuns; ++run)
+    {
+      Noise noise;
+      noise.enabled = true;
+      noise.seed = 2000 + run;
+      noise.velocity_correlation_s = 0.05;
+      EkfParams params = synthetic::paramsFor(noise);
+      params.velocity_xy_correlation_s = filter_tau_s;
+      params.initial_sigma_velocity_mps = 1.0;
+      params.initial_sigma_accel_mps2 = 1.0;
+      params.initial_sigma_xy_m = 1e-3;
+      params.initial_pose = {{start.p.x(), start.p.y(), start.p.z(), start.rpy(2)}};
+      std::vector<Truth> truth;
+      const auto ms = synthetic::simulate(traj, kT0, kT0 + 30.0, noise, params, {}, {}, &truth);
+      Estimator est(params);
+      size_t sample = 0;
+      fly(est, ms, truth, {}, 0.0,
+          [&](const Truth& tr, const Estimator& e)
+          {
+            if (sample++ % 200 != 0 || tr.t < kT0 + 5.0)
+            {
+              return;
+            }
+            const Eigen::Vector2d err = (e.latest().position() - tr.p).head<2>();
+            const Eigen::Matrix2d P = e.latest().P.block<2, 2>(kPx, kPx);
+            sum += err.dot(P.ldlt().solve(err));
+            ++count;
+          });
+    }
+    return sum / count;
+  };
+  const double matched = meanNees(0.05), white = meanNees(0.0);
+  std::printf(
+      "dead reckoning, velocity error correlated over 50 ms: horizontal NEES %.2f with the correlation "
+      "modelled (band [%.2f, %.2f]), %.1f if it is taken as white\n",
+      matched, lo, hi, white);
+  EXPECT_GE(matched, lo);
+  EXPECT_LE(matched, hi);
+  EXPECT_GT(white, 3.0 * hi);
+}
+
 // A fix describing the drone 150 ms ago, applied at its own stamp (replaying the history), against the
 // same fix applied when it arrives, as if it described the present.
 TEST(FigureEight, DelayedFixAppliedAtItsStampBeatsApplyingItAtArrival)
