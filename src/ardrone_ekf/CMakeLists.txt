@@ -114,6 +114,16 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ekf_param_reader ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_options(test_ekf_param_reader PRIVATE ${EKF_WARNINGS})
 
+  # On the simulator, two 8-shape rounds each: dead reckoning, and ground-truth fixes 100 ms late. They need
+  # ardrone_sim and ardrone_autopilot in the same workspace build (test_depend).
+  if(TARGET ardrone_sim_node AND TARGET autopilot_node)
+    add_rostest(test/ros/sim_dead_reckoning.test DEPENDENCIES ${PROJECT_NAME}_node ardrone_sim_node autopilot_node)
+    add_rostest(test/ros/sim_ground_truth_fixes.test
+      DEPENDENCIES ${PROJECT_NAME}_node ardrone_sim_node autopilot_node)
+  else()
+    message(STATUS "${PROJECT_NAME}: ardrone_sim or ardrone_autopilot not in this build: simulator tests skipped")
+  endif()
+
   catkin_add_gtest(test_ekf_config test/unit/config_test.cpp)
   target_link_libraries(test_ekf_config ${PROJECT_NAME}_core)
   target_compile_options(test_ekf_config PRIVATE ${EKF_WARNINGS})

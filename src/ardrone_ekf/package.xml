@@ -28,6 +28,8 @@
   <depend>tf2_ros</depend>
   <depend>yaml-cpp</depend>
 
+  <test_depend>ardrone_autopilot</test_depend>
+  <test_depend>ardrone_sim</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
