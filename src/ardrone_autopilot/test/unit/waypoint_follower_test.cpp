@@ -127,6 +127,30 @@ TEST(WaypointFollower, HoldsAtAWaypoint)
   EXPECT_LT(worst, 0.2);
 }
 
+TEST(WaypointFollower, TurnsToTheWaypointHeadingWhileFlying)
+{
+  // The legs are flown in map whatever the heading: turn to +90 deg on the way to P, keep it to Q.
+  test::TestDrone drone;
+  std::vector<Waypoint> path{wp("P", 2.0, 0.0), wp("Q", 2.0, 2.0)};
+  path[0].yaw_rad = M_PI / 2.0;
+  path[1].yaw_rad = M_PI / 2.0;
+  WaypointFollower follower(FollowerParams(), ControllerParams(), path);
+  const test::FlightLog log = test::fly(&follower, &drone, kDt, 100.0);
+  ASSERT_TRUE(follower.succeeded()) << follower.failure();
+  EXPECT_NEAR(drone.yaw_rad, M_PI / 2.0, 0.02);
+  EXPECT_LT(follower.closestApproachM()[0], 0.15);
+  EXPECT_LT(follower.closestApproachM()[1], 0.15);
+  double worst = 0.0;
+  for (size_t k = 0; k < log.p_m.size(); ++k)
+  {
+    if (log.state[k] == FollowerState::kFlying && log.target[k] == 1)
+    {
+      worst = std::max(worst, std::abs(log.p_m[k].x() - 2.0));
+    }
+  }
+  EXPECT_LT(worst, 0.15);  // the P -> Q leg stays on x = 2
+}
+
 TEST(WaypointFollower, SilentPoseSourceHoversThenLands)
 {
   test::TestDrone drone;
