@@ -25,8 +25,10 @@
   <arg name="start_x" default="0.0"/>
   <arg name="start_y" default="1.0"/>
   <arg name="start_yaw" default="0.0"/>
-  <!-- Wall-clock limit of the whole run: 3 min plus twice the flight's nominal 75 s per round. -->
-  <arg name="timeout_s" default="$(eval 180.0 + 150.0 * int(arg('rounds')) / float(arg('speed')))"/>
+  <!-- Wall-clock limit of the whole run: 3 min plus twice the flight's nominal 75 s per round
+       (the simulator's "as fast as possible", speed <= 0, is counted as real time). -->
+  <arg name="timeout_s"
+       default="$(eval 180.0 + 150.0 * int(arg('rounds')) / (float(arg('speed')) if float(arg('speed')) > 0.0 else 1.0))"/>
 
   <param name="use_sim_time" value="true"/>
 
