@@ -12,7 +12,7 @@
   <arg name="flight" default="eight" doc="flight name under config/flights/"/>
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
-  <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second (e.g. 2, 4 on a fast machine)"/>
+  <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>
   <arg name="rviz" default="false" doc="open rviz"/>
   <arg name="rviz_config" default="$(dirname)/../config/rviz/ardrone.rviz"/>
