@@ -5,7 +5,9 @@ truth forward (+x of base_link) with the velocity topic agreeing within the nois
 rule for NaN and for a cmd_vel timeout, the camera services, landing and the emergency toggle.
 """
 import math
+import os
 import subprocess
+import sys
 import threading
 import unittest
 
@@ -14,14 +16,22 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
-from ardrone_msgs.msg import Navdata
-from ardrone_msgs.srv import CamSelect
 from geometry_msgs.msg import Twist, TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, MagneticField, Range
 from std_msgs.msg import Empty
 from std_srvs.srv import Empty as EmptySrv
+
+# catkin caches the test environment at the first CMake configure, before any message package's
+# Python code exists in the devel space, so a first `run_tests` after a fresh configure runs with
+# an empty PYTHONPATH. The devel spaces are on CMAKE_PREFIX_PATH either way.
+for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+    site = os.path.join(prefix, "lib", "python3", "dist-packages")
+    if prefix and os.path.isdir(site) and site not in sys.path:
+        sys.path.append(site)
+from ardrone_msgs.msg import Navdata  # noqa: E402 (needs the path above)
+from ardrone_msgs.srv import CamSelect  # noqa: E402
 
 TOPICS = {
     "/ardrone/navdata": (Navdata, "ardrone_msgs/Navdata", "base_link"),
