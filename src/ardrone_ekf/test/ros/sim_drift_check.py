@@ -170,6 +170,9 @@ class SimDriftCheck(unittest.TestCase):
                 "fixes_rejected": flight.counter("localizer pose", "rejected"),
                 "velocity_rejected": flight.counter("velocity", "rejected"),
                 "sonar_surface_steps": flight.counter("sonar", "surface steps"),
+                "velocity_last_problem": flight.diagnostics.get("velocity", {}).get("last problem", ""),
+                "imu_last_problem": flight.diagnostics.get("imu", {}).get("last problem", ""),
+                "sonar_last_problem": flight.diagnostics.get("sonar", {}).get("last problem", ""),
             }
             for r in range(1, rounds + 1):
                 t0 = flight.round_end_t.get(r - 1, airborne[0][0])
