@@ -25,6 +25,8 @@
   <arg name="start_x" default="0.0"/>
   <arg name="start_y" default="1.0"/>
   <arg name="start_yaw" default="0.0"/>
+  <!-- base_link height above the floor when landed: half the drone's 0.115 m (config/sim.yaml). -->
+  <arg name="start_base_height" default="0.0575"/>
   <!-- Wall-clock limit of the whole run: 3 min plus twice the flight's nominal 75 s per round
        (the simulator's "as fast as possible", speed <= 0, is counted as real time). -->
   <arg name="timeout_s"
@@ -44,6 +46,7 @@
   <include if="$(arg ekf)" file="$(dirname)/include/ekf.launch">
     <arg name="initial_x" value="$(arg start_x)"/>
     <arg name="initial_y" value="$(arg start_y)"/>
+    <arg name="initial_z" value="$(arg start_base_height)"/>
     <arg name="initial_yaw" value="$(arg start_yaw)"/>
   </include>
 
