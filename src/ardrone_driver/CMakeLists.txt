@@ -78,12 +78,19 @@ target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIE
 target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
+# Benchmark (scripts/bench runs it as bench_driver --out DIR).
+add_executable(bench_driver bench/bench_driver.cpp)
+target_link_libraries(bench_driver ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_include_directories(bench_driver SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_compile_options(bench_driver PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+target_compile_definitions(bench_driver PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_node
+install(TARGETS ${PROJECT_NAME}_node bench_driver
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -131,4 +138,5 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
   add_dependencies(driver_rostest ${PROJECT_NAME}_node)
+  add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
 endif()

@@ -636,21 +636,21 @@ void DriverRos::takeoffCallback(const std_msgs::EmptyConstPtr&)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   link_.takeoff();
-  ROS_INFO_NAMED("link", "take off");
+  ROS_INFO_THROTTLE_NAMED(1.0, "link", "take off");
 }
 
 void DriverRos::landCallback(const std_msgs::EmptyConstPtr&)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   link_.land();
-  ROS_INFO_NAMED("link", "land");
+  ROS_INFO_THROTTLE_NAMED(1.0, "link", "land");
 }
 
 void DriverRos::resetCallback(const std_msgs::EmptyConstPtr&)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   link_.toggleEmergency(monoNow());
-  ROS_WARN_NAMED("link", "emergency toggle (motors cut in flight, or recovery from emergency)");
+  ROS_WARN_THROTTLE_NAMED(1.0, "link", "emergency toggle (motors cut in flight, or recovery from emergency)");
 }
 
 bool DriverRos::toggleCamService(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
@@ -673,7 +673,8 @@ bool DriverRos::flatTrimService(std_srvs::Empty::Request&, std_srvs::Empty::Resp
   std::lock_guard<std::mutex> lock(mutex_);
   if (!link_.flatTrim())
   {
-    ROS_WARN_NAMED("link", "flat trim refused: the drone is flying (trim on the ground, on a flat surface)");
+    ROS_WARN_THROTTLE_NAMED(1.0, "link",
+                            "flat trim refused: the drone is flying (trim on the ground, on a flat surface)");
     return false;
   }
   return true;

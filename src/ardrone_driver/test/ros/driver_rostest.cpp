@@ -51,10 +51,15 @@ namespace ardrone_driver
 {
 namespace
 {
-constexpr uint16_t kNavdataPort = 47554;
-constexpr uint16_t kAtPort = 47556;
-constexpr uint16_t kVideoPort = 47555;
-constexpr uint16_t kControlPort = 47559;
+// Peer ports (the .test file passes the same ones to the driver) and the model it plays.
+struct PeerConfig
+{
+  int model = 2;
+  uint16_t navdata_port = 47554;
+  uint16_t at_port = 47556;
+  uint16_t video_port = 47555;
+  uint16_t control_port = 47559;
+};
 constexpr double kNavdataLatency = 0.01;
 constexpr double kVideoLatency = 0.02;
 constexpr double kDeg = M_PI / 180.0;
@@ -117,12 +122,21 @@ class FakeDronePeer
 public:
   std::atomic<bool> send_navdata{true};
 
+  explicit FakeDronePeer(const PeerConfig& config) : config_(config) {}
+
   void start()
   {
-    navdata_.bind("127.0.0.1", kNavdataPort);
-    at_.bind("127.0.0.1", kAtPort);
-    video_listen_ = listenTcp(kVideoPort);
-    control_listen_ = listenTcp(kControlPort);
+    navdata_.bind("127.0.0.1", config_.navdata_port);
+    at_.bind("127.0.0.1", config_.at_port);
+    if (config_.model == 2)
+    {
+      video_listen_ = listenTcp(config_.video_port);
+    }
+    else
+    {
+      video_udp_.bind("127.0.0.1", config_.video_port);
+    }
+    control_listen_ = listenTcp(config_.control_port);
     std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/pave.bin", std::ios::binary);
     const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     PaveParser parser;
@@ -135,7 +149,14 @@ public:
     EXPECT_EQ(frames_.size(), 20u);
     threads_.emplace_back(&FakeDronePeer::navdataLoop, this);
     threads_.emplace_back(&FakeDronePeer::atLoop, this);
-    threads_.emplace_back(&FakeDronePeer::videoLoop, this);
+    if (config_.model == 2)
+    {
+      threads_.emplace_back(&FakeDronePeer::videoLoop, this);
+    }
+    else
+    {
+      threads_.emplace_back(&FakeDronePeer::videoUdpLoop, this);
+    }
     threads_.emplace_back(&FakeDronePeer::controlLoop, this);
   }
 
@@ -146,7 +167,10 @@ public:
     {
       t.join();
     }
-    ::close(video_listen_);
+    if (video_listen_ >= 0)
+    {
+      ::close(video_listen_);
+    }
     ::close(control_listen_);
   }
 
@@ -184,6 +208,12 @@ public:
   int videoConnections()
   {
     return video_connections_;
+  }
+  // AR.Drone 1.0: wake-up bytes received on the UDP video port, and whether to answer them.
+  std::atomic<bool> stream_udp_video{true};
+  int wakeups()
+  {
+    return wakeups_;
   }
   bool dumpSent()
   {
@@ -243,7 +273,8 @@ public:
     return encodeNavdata(p);
   }
 
-  static NavdataPacket fullPacket(uint32_t state, uint32_t seq)
+  // AR.Drone 1.0 has no magnetometer, barometer or wind blocks.
+  static NavdataPacket fullPacket(uint32_t state, uint32_t seq, int model)
   {
     NavdataPacket p;
     p.state = state;
@@ -271,10 +302,13 @@ public:
     p.phys_measures->phys_gyros_deg_s = {10.0f, 0.0f, -20.0f};
     p.altitude = NavdataAltitude{};
     p.altitude->altitude_raw_mm = 805;
-    p.magneto = NavdataMagneto{};
-    p.magneto->magneto_raw_mg = {200.0f, 100.0f, -300.0f};
-    p.pressure_raw = NavdataPressureRaw{};
-    p.pressure_raw->pressure_pa = 101325;
+    if (model == 2)
+    {
+      p.magneto = NavdataMagneto{};
+      p.magneto->magneto_raw_mg = {200.0f, 100.0f, -300.0f};
+      p.pressure_raw = NavdataPressureRaw{};
+      p.pressure_raw->pressure_pa = 101325;
+    }
     return p;
   }
 
@@ -313,7 +347,7 @@ private:
           continue;
         }
         ++sequence_;
-        packet = encodeNavdata(fullPacket(state_, sequence_));
+        packet = encodeNavdata(fullPacket(state_, sequence_, config_.model));
         send_times_[sequence_] = wallNow();
         to = driver_;
       }
@@ -413,6 +447,34 @@ private:
     }
   }
 
+  // AR.Drone 1.0 UDP video: answers the wake-up byte with raw (non-PaVE) datagrams, as the
+  // UVLC stream would be, every 66 ms while stream_udp_video is set.
+  void videoUdpLoop()
+  {
+    std::vector<uint8_t> buf(2048);
+    Endpoint client;
+    bool have_client = false;
+    double next = 0.0;
+    const std::vector<uint8_t> uvlc(1000, 0x5A);
+    while (running_)
+    {
+      size_t size = 0;
+      Endpoint from;
+      if (video_udp_.receive(buf.data(), buf.size(), size, from, 0.01) == IoResult::kData && size == 1 &&
+          buf[0] == kVideoWakeup)
+      {
+        ++wakeups_;
+        client = from;
+        have_client = true;
+      }
+      if (have_client && stream_udp_video && wallNow() >= next)
+      {
+        video_udp_.sendTo(client, uvlc.data(), uvlc.size());
+        next = wallNow() + 0.066;
+      }
+    }
+  }
+
   void controlLoop()
   {
     while (running_)
@@ -440,14 +502,17 @@ private:
     }
   }
 
+  PeerConfig config_;
   UdpSocket navdata_;
   UdpSocket at_;
+  UdpSocket video_udp_;
   int video_listen_ = -1;
   int control_listen_ = -1;
   std::vector<PaveFrame> frames_;
   std::vector<std::thread> threads_;
   std::atomic<bool> running_{true};
   std::atomic<int> video_connections_{0};
+  std::atomic<int> wakeups_{0};
   std::atomic<bool> dump_requested_{false};
   std::atomic<bool> dump_sent_{false};
 
@@ -858,7 +923,7 @@ TEST(Driver, F_ForeignSourcesIgnored)
   UdpSocket other_port;
   other_port.bind("127.0.0.1", 0);
   UdpSocket other_addr;
-  other_addr.bind("127.0.0.2", kNavdataPort);
+  other_addr.bind("127.0.0.2", PeerConfig{}.navdata_port);
   const Endpoint driver = g_peer->driverNavdata();
   g_navdata.clear();
   for (int i = 0; i < 50; ++i)
@@ -980,6 +1045,54 @@ TEST(Driver, H_DroneRebootReconfigures)
   ASSERT_TRUE(waitFor([] { return lastLinkLevel() == diagnostic_msgs::DiagnosticStatus::OK; }, 15.0));
 }
 
+TEST(Model1, NavdataAndConfiguration)
+{
+  ASSERT_TRUE(waitFor([] { return g_peer->haveDriver(); }, 20.0)) << "no navdata trigger from the driver";
+  ASSERT_TRUE(waitFor([] { return g_peer->configs().size() >= 13; }, 15.0));
+  const auto c = g_peer->configs();
+  EXPECT_EQ(c[0], (std::pair<std::string, std::string>{"general:navdata_demo", "FALSE"}));
+  EXPECT_NE(std::find(c.begin(), c.end(), std::make_pair(std::string("video:video_codec"), std::string("32"))),
+            c.end());  // UVLC, set by the launch include for model:=1
+  g_navdata.clear();
+  ASSERT_TRUE(waitFor([] { return g_navdata.size() >= 20; }, 10.0));
+  EXPECT_FLOAT_EQ(g_navdata.last()->battery_percent, 73.0f);
+  EXPECT_EQ(g_navdata.last()->options_present & (1u << kTagMagneto), 0u);
+  EXPECT_EQ(g_mag.size(), 0u);  // no magnetometer on 1.0: /ardrone/mag is not published
+  ASSERT_TRUE(waitFor([] { return lastLinkLevel() == diagnostic_msgs::DiagnosticStatus::OK; }, 10.0));
+}
+
+TEST(Model1, VideoIsKeptAwakeButNotDecoded)
+{
+  ASSERT_TRUE(waitFor([] { return g_peer->wakeups() >= 1; }, 10.0)) << "no UDP video wake-up byte";
+  // The video task says, clearly, that 1.0 video is not decoded; datagrams are counted.
+  std::map<std::string, std::string> values;
+  std::string message;
+  ASSERT_TRUE(waitFor(
+      [&]
+      {
+        for (const auto& d : g_diagnostics.copy())
+        {
+          values.clear();
+          if (diagLevel(*d.first, "video", &message, &values) == diagnostic_msgs::DiagnosticStatus::WARN &&
+              values.count("UDP datagrams") && std::stoi(values["UDP datagrams"]) > 5)
+          {
+            return true;
+          }
+        }
+        return false;
+      },
+      10.0));
+  EXPECT_NE(message.find("not decoded"), std::string::npos) << message;
+  ros::WallDuration(1.0).sleep();
+  EXPECT_EQ(g_bottom.size(), 0u);  // no garbage images
+  EXPECT_EQ(g_front.size(), 0u);
+  // A silent stream gets the wake-up byte again (the SDK re-sends it after a 1 s read timeout).
+  const int before = g_peer->wakeups();
+  g_peer->stream_udp_video = false;
+  EXPECT_TRUE(waitFor([&] { return g_peer->wakeups() > before; }, 5.0));
+  g_peer->stream_udp_video = true;
+}
+
 }  // namespace
 }  // namespace ardrone_driver
 
@@ -988,8 +1101,17 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "driver_rostest");
   ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   ardrone_driver::g_nh = &nh;
-  ardrone_driver::FakeDronePeer peer;
+  ardrone_driver::PeerConfig config;
+  config.model = pnh.param<int>("model", config.model);
+  config.navdata_port = static_cast<uint16_t>(pnh.param<int>("navdata_port", config.navdata_port));
+  config.at_port = static_cast<uint16_t>(pnh.param<int>("at_port", config.at_port));
+  config.video_port = static_cast<uint16_t>(pnh.param<int>("video_port", config.video_port));
+  config.control_port = static_cast<uint16_t>(pnh.param<int>("control_port", config.control_port));
+  // One driver per .test file: the AR.Drone 2.0 suite or the 1.0 one.
+  testing::GTEST_FLAG(filter) = config.model == 1 ? "Model1.*" : "Driver.*";
+  ardrone_driver::FakeDronePeer peer(config);
   peer.start();
   ardrone_driver::g_peer = &peer;
   ardrone_driver::g_navdata.subscribe(nh, "ardrone/navdata");
