@@ -574,43 +574,88 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
       sel.R(i, j) *= std::sqrt(fi * fj);
     }
   }
-  const Eigen::Vector3d v = s.x.segment<3>(kVx);
-  Eigen::Vector3d v_pred;
-  Eigen::Matrix<double, 3, kStateSize> Hfull = Eigen::Matrix<double, 3, kStateSize>::Zero();
-  if (heading_velocity_)
+  // Expected measurement and its Jacobian at the current state.
+  const auto model = [this](const FilterState& st, Eigen::Vector3d* v_pred, Eigen::Matrix<double, 3, kStateSize>* Hfull)
   {
-    // Horizontal body frame: rotated by yaw only.
-    const double c = std::cos(s.x(kYaw)), sn = std::sin(s.x(kYaw));
-    v_pred << c * v.x() + sn * v.y(), -sn * v.x() + c * v.y(), v.z();
-    Hfull(0, kVx) = c;
-    Hfull(0, kVy) = sn;
-    Hfull(0, kYaw) = v_pred.y();
-    Hfull(1, kVx) = -sn;
-    Hfull(1, kVy) = c;
-    Hfull(1, kYaw) = -v_pred.x();
-    Hfull(2, kVz) = 1.0;
-  }
-  else
+    const Eigen::Vector3d v = st.x.segment<3>(kVx);
+    Hfull->setZero();
+    if (heading_velocity_)
+    {
+      // Horizontal body frame: rotated by yaw only.
+      const double c = std::cos(st.x(kYaw)), sn = std::sin(st.x(kYaw));
+      *v_pred << c * v.x() + sn * v.y(), -sn * v.x() + c * v.y(), v.z();
+      (*Hfull)(0, kVx) = c;
+      (*Hfull)(0, kVy) = sn;
+      (*Hfull)(0, kYaw) = v_pred->y();
+      (*Hfull)(1, kVx) = -sn;
+      (*Hfull)(1, kVy) = c;
+      (*Hfull)(1, kYaw) = -v_pred->x();
+      (*Hfull)(2, kVz) = 1.0;
+    }
+    else
+    {
+      const double r = st.x(kRoll), p = st.x(kPitch), y = st.x(kYaw);
+      const Eigen::Matrix3d R = rotationFromRpy(r, p, y);
+      Eigen::Matrix3d dr, dp, dy;
+      rotationDerivatives(r, p, y, &dr, &dp, &dy);
+      *v_pred = R.transpose() * v;
+      Hfull->block<3, 3>(0, kVx) = R.transpose();
+      Hfull->col(kRoll) = dr.transpose() * v;
+      Hfull->col(kPitch) = dp.transpose() * v;
+      Hfull->col(kYaw) = dy.transpose() * v;
+    }
+  };
+  // The horizontal and the vertical parts are gated separately: a vertical step (the touchdown) must not
+  // hold up the horizontal dead reckoning.
+  UpdateResult combined;
+  for (int part = 0; part < 2; ++part)
   {
-    const double r = s.x(kRoll), p = s.x(kPitch), y = s.x(kYaw);
-    const Eigen::Matrix3d R = rotationFromRpy(r, p, y);
-    Eigen::Matrix3d dr, dp, dy;
-    rotationDerivatives(r, p, y, &dr, &dp, &dy);
-    v_pred = R.transpose() * v;
-    Hfull.block<3, 3>(0, kVx) = R.transpose();
-    Hfull.col(kRoll) = dr.transpose() * v;
-    Hfull.col(kPitch) = dp.transpose() * v;
-    Hfull.col(kYaw) = dy.transpose() * v;
+    std::array<int, 3> rows{};
+    int n = 0;
+    for (int i = 0; i < sel.count; ++i)
+    {
+      if ((sel.slot[i] == 2) == (part == 1))
+      {
+        rows[n++] = i;
+      }
+    }
+    if (n == 0)
+    {
+      continue;
+    }
+    Eigen::Vector3d v_pred;
+    Eigen::Matrix<double, 3, kStateSize> Hfull;
+    model(s, &v_pred, &Hfull);
+    MeasVec nu(n);
+    MeasJac H(n, kStateSize);
+    MeasMat R(n, n);
+    for (int a = 0; a < n; ++a)
+    {
+      const int c = sel.slot[rows[a]];
+      nu(a) = m.velocity_mps(c) - v_pred(c);
+      H.row(a) = Hfull.row(c);
+      for (int b = 0; b < n; ++b)
+      {
+        R(a, b) = sel.R(rows[a], rows[b]);
+      }
+    }
+    const UpdateResult r = kalmanUpdate(s, nu, H, R, gate_sigma);
+    combined.mahalanobis_sq = std::max(combined.mahalanobis_sq, r.mahalanobis_sq);
+    if (r.outcome == Outcome::kInvalid || r.outcome == Outcome::kRejected)
+    {
+      combined.outcome = r.outcome;
+      combined.message = (part == 0 ? "horizontal " : "vertical ") + r.message;
+      if (r.outcome == Outcome::kInvalid)
+      {
+        return combined;
+      }
+    }
+    else if (combined.outcome != Outcome::kRejected)
+    {
+      combined.outcome = Outcome::kApplied;
+    }
   }
-  MeasVec nu(sel.count);
-  MeasJac H(sel.count, kStateSize);
-  for (int i = 0; i < sel.count; ++i)
-  {
-    const int c = sel.slot[i];
-    nu(i) = m.velocity_mps(c) - v_pred(c);
-    H.row(i) = Hfull.row(c);
-  }
-  return kalmanUpdate(s, nu, H, sel.R, gate_sigma);
+  return combined;
 }
 
 double Ekf::expectedRange(const FilterState& s, double* beam_cos) const

@@ -185,6 +185,22 @@ TEST(Velocity, NanAndBadCovarianceAreRefusedWithAReason)
   EXPECT_EQ(s.P, before.P);
 }
 
+TEST(Velocity, VerticalStepDoesNotHoldUpTheHorizontalPart)
+{
+  // At touchdown the vertical speed stops within a sample: that part is rejected, the horizontal fused.
+  Ekf ekf(baseParams());
+  FilterState s = ekf.initialState(0.0);
+  s.x(kVz) = -0.4;
+  VelocityMeasurement m;
+  m.velocity_mps << 0.05, 0.0, 0.0;
+  m.cov = Eigen::Matrix3d::Identity() * 1e-4;
+  const UpdateResult r = ekf.update(s, m);
+  EXPECT_EQ(r.outcome, Outcome::kRejected);
+  EXPECT_NE(r.message.find("vertical"), std::string::npos) << r.message;
+  EXPECT_DOUBLE_EQ(s.x(kVz), -0.4);
+  EXPECT_GT(s.x(kVx), 0.01);
+}
+
 TEST(Imu, FirstOnboardYawDefinesTheOffsetThenTiltIsFused)
 {
   Ekf ekf(baseParams());
