@@ -5,7 +5,7 @@ export PATH := /usr/bin:$(PATH)
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: deps build test lint bench clean
+.PHONY: deps build test lint bench fuzz clean
 
 deps:
 	scripts/install-deps
@@ -22,6 +22,9 @@ lint:
 bench: deps
 	scripts/build
 	scripts/bench
+
+fuzz: deps
+	scripts/fuzz
 
 clean:
 	rm -rf build devel install

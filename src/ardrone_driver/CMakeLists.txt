@@ -132,6 +132,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(conversions_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(conversions_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
+  catkin_add_gtest(fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
+  target_link_libraries(fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
+  target_compile_options(fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
   target_link_libraries(driver_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
