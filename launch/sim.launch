@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- An experiment on the simulator, ending by itself once the flight is done:
        roslaunch launch/sim.launch world:=gym flight:=eight rounds:=1 speed:=1.0 results:=$PWD/results/sim
-     Runs the simulator (simulated clock, use_sim_time), the autopilot on the chosen pose source,
+     Runs the simulator (simulated clock, use_sim_time), the EKF (ekf:=false to leave it out;
+     localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
      see include/record_run.launch for the topics and sizes) and RESULTS/run_summary.json. The
      recorder lets the autopilot take off once it listens; when /autopilot/done arrives it closes
@@ -17,7 +18,9 @@
   <arg name="rviz" default="false" doc="open rviz"/>
   <arg name="rviz_config" default="$(dirname)/../config/rviz/ardrone.rviz"/>
   <arg name="pose_source" default="ground_truth" doc="what the autopilot flies on: ground_truth or ekf"/>
-  <arg name="ekf" default="false" doc="run the EKF (launch/include/ekf.launch); pose_source:=ekf needs it"/>
+  <arg name="ekf" default="true" doc="run the EKF (launch/include/ekf.launch); pose_source:=ekf needs it"/>
+  <arg name="localization" default="true"
+       doc="false: the EKF ignores /localizer/pose and dead-reckons only (the paper's Figure 13 dashed lines)"/>
   <arg name="record" default="true" doc="record RESULTS/run.bag"/>
   <arg name="images" default="true" doc="record the raw bottom image too"/>
   <arg name="compression" default="lz4" doc="bag compression: none, lz4 or bz2"/>
@@ -48,6 +51,7 @@
     <arg name="initial_y" value="$(arg start_y)"/>
     <arg name="initial_z" value="$(arg start_base_height)"/>
     <arg name="initial_yaw" value="$(arg start_yaw)"/>
+    <arg name="localization" value="$(arg localization)"/>
   </include>
 
   <!-- Mapping (visual_map) and the localizer go here as they arrive; the recorder already lists
