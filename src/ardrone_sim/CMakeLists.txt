@@ -6,7 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
+  ardrone_driver
   ardrone_msgs
+  diagnostic_msgs
+  diagnostic_updater
   geometry_msgs
   image_transport
   nav_msgs
@@ -22,12 +25,15 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS ardrone_msgs geometry_msgs image_transport nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
-    std_srvs tf2_ros visual_map xmlrpcpp
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator
+  CATKIN_DEPENDS ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
+    roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -71,6 +77,26 @@ add_executable(${PROJECT_NAME}_node src/nodes/ardrone_sim_node.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_SIM_WARNINGS})
 
+# The AR.Drone 2.0 protocol emulator (ROS-free): the simulator behind the drone's sockets, built on
+# ardrone_driver's protocol core (AT parser, navdata encoder, PaVE) and libavcodec's libx264. Only
+# ardrone_driver_core is linked, not the driver's ROS layer.
+list(FILTER ardrone_driver_LIBRARIES INCLUDE REGEX "ardrone_driver_core")
+if(NOT ardrone_driver_LIBRARIES)
+  message(FATAL_ERROR "${PROJECT_NAME}: ardrone_driver exports no ardrone_driver_core library")
+endif()
+add_library(${PROJECT_NAME}_emulator
+  src/emulator/drone_config.cpp
+  src/emulator/emulator.cpp
+  src/emulator/emulator_params.cpp
+  src/emulator/firmware.cpp
+  src/emulator/navdata_composer.cpp
+  src/emulator/sockets.cpp
+  src/emulator/video_stream.cpp
+)
+target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_driver_LIBRARIES} PkgConfig::LIBAV
+  Threads::Threads)
+target_compile_options(${PROJECT_NAME}_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
+
 # Floor textures of the shipped worlds, generated deterministically next to their YAML
 # (config/worlds/<world>_floor.png, ignored by git).
 set(ARDRONE_SIM_WORLDS gym concrete)
@@ -94,7 +120,14 @@ target_compile_options(bench_sim_speed PRIVATE ${ARDRONE_SIM_WARNINGS})
 target_compile_definitions(bench_sim_speed PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
 add_dependencies(bench_sim_speed ${PROJECT_NAME}_worlds)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+# Benchmark of the emulator over loopback: navdata rate, video fps, encode latency.
+add_executable(bench_emulator bench/bench_emulator.cpp)
+target_link_libraries(bench_emulator ${PROJECT_NAME}_emulator)
+target_compile_options(bench_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_compile_definitions(bench_emulator PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
+add_dependencies(bench_emulator ${PROJECT_NAME}_worlds)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -102,8 +135,11 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_node bench_sim_speed
+install(TARGETS ${PROJECT_NAME}_node bench_emulator bench_sim_speed
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY config/
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
 )
 catkin_install_python(PROGRAMS scripts/generate_floor.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -121,6 +157,14 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_dependencies(test_worlds ${PROJECT_NAME}_worlds)
   add_dependencies(test_sim_config ${PROJECT_NAME}_worlds)
+  foreach(unit emulator_config firmware video_stream emulator)
+    catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
+    target_link_libraries(test_${unit} ${PROJECT_NAME}_emulator)
+    target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
+    target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS}
+      ARDRONE_SIM_PACKAGE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  endforeach()
+  add_dependencies(test_emulator_config ${PROJECT_NAME}_worlds)
   catkin_add_gtest(test_conversions test/unit/conversions_test.cpp test/unit/test_main.cpp)
   target_link_libraries(test_conversions ${PROJECT_NAME}_ros)
   target_compile_options(test_conversions PRIVATE ${ARDRONE_SIM_WARNINGS})
