@@ -31,7 +31,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros
   CATKIN_DEPENDS ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
     roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
@@ -97,6 +97,16 @@ target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_dr
   Threads::Threads)
 target_compile_options(${PROJECT_NAME}_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
 
+# Its ROS node: ground truth, diagnostics and the link switch around the emulator.
+add_library(${PROJECT_NAME}_emulator_ros src/ros/emulator_node.cpp)
+add_dependencies(${PROJECT_NAME}_emulator_ros ${catkin_EXPORTED_TARGETS})
+target_link_libraries(${PROJECT_NAME}_emulator_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_emulator_ros PRIVATE ${ARDRONE_SIM_WARNINGS})
+
+add_executable(ardrone_emulator_node src/nodes/ardrone_emulator_node.cpp)
+target_link_libraries(ardrone_emulator_node ${PROJECT_NAME}_emulator_ros)
+target_compile_options(ardrone_emulator_node PRIVATE ${ARDRONE_SIM_WARNINGS})
+
 # Floor textures of the shipped worlds, generated deterministically next to their YAML
 # (config/worlds/<world>_floor.png, ignored by git).
 set(ARDRONE_SIM_WORLDS gym concrete)
@@ -127,7 +137,7 @@ target_compile_options(bench_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
 target_compile_definitions(bench_emulator PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
 add_dependencies(bench_emulator ${PROJECT_NAME}_worlds)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -135,7 +145,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ro
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_node bench_emulator bench_sim_speed
+install(TARGETS ardrone_emulator_node ${PROJECT_NAME}_node bench_emulator bench_sim_speed
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY config/

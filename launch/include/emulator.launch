@@ -1,0 +1,63 @@
+<?xml version="1.0"?>
+<!-- The simulator behind the AR.Drone 2.0 wire protocol, and the real driver against it:
+       ardrone_sim's ardrone_emulator_node (a fake drone on bind_ip: AT UDP, navdata UDP, PaVE +
+       H.264 video TCP, control TCP; the paper's motion and sensor model on the wall clock, ground
+       truth on /ground_truth/odometry) and ardrone_driver's ardrone_driver_node with drone_ip =
+       bind_ip, the matching ports and the emulated cameras' 640x360 calibrations. The driver
+       publishes the /ardrone/* topics after decoding the protocol, as with a real drone.
+     Parameters: config/sim.yaml (as ardrone_sim_node), src/ardrone_sim/config/emulator.yaml
+     (ports, watchdogs, video), config/driver.yaml. Both run on wall time: use_sim_time false.
+     A Wi-Fi outage: rosservice call /ardrone_emulator/set_link false (true ends it). -->
+<launch>
+  <arg name="world_file" default="$(dirname)/../../config/worlds/gym.yaml" doc="world YAML (config/worlds/*.yaml)"/>
+  <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
+  <arg name="start_y" default="0.0"/>
+  <arg name="start_yaw" default="0.0" doc="take-off heading, rad"/>
+  <arg name="camera" default="bottom" doc="camera the driver selects at start: bottom or front"/>
+  <arg name="bind_ip" default="127.0.0.1" doc="address of the emulated drone (the driver's drone_ip)"/>
+  <arg name="navdata_port" default="5554"/>
+  <arg name="at_port" default="5556"/>
+  <arg name="video_port" default="5555"/>
+  <arg name="control_port" default="5559"/>
+  <arg name="driver" default="true" doc="also start ardrone_driver_node against the emulator"/>
+  <arg name="config" default="$(dirname)/../../config/sim.yaml" doc="the simulator's parameters"/>
+  <arg name="emulator_config" default="$(dirname)/../../src/ardrone_sim/config/emulator.yaml"/>
+  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_sim/config/ardrone2_bottom_emulated.yaml"
+       doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
+  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_sim/config/ardrone2_front_emulated.yaml"/>
+  <arg name="output" default="screen"/>
+
+  <param name="use_sim_time" value="false"/>
+
+  <node pkg="ardrone_sim" type="ardrone_emulator_node" name="ardrone_emulator" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <rosparam command="load" file="$(arg emulator_config)" ns="emulator"/>
+    <param name="config_dir" value="$(dirname)/../../config"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
+    <param name="initial_pose/y" type="double" value="$(arg start_y)"/>
+    <param name="initial_pose/yaw" type="double" value="$(arg start_yaw)"/>
+    <param name="emulator/bind_ip" value="$(arg bind_ip)"/>
+    <param name="emulator/navdata_port" value="$(arg navdata_port)"/>
+    <param name="emulator/at_port" value="$(arg at_port)"/>
+    <param name="emulator/video_port" value="$(arg video_port)"/>
+    <param name="emulator/control_port" value="$(arg control_port)"/>
+    <param name="emulator/expected_bottom_calibration" value="$(arg bottom_calibration)"/>
+    <param name="emulator/expected_front_calibration" value="$(arg front_calibration)"/>
+  </node>
+
+  <node if="$(arg driver)" pkg="ardrone_driver" type="ardrone_driver_node" name="ardrone_driver" output="$(arg output)">
+    <rosparam file="$(dirname)/../../config/driver.yaml" command="load"/>
+    <rosparam file="$(dirname)/../../config/frames.yaml" command="load"/>
+    <param name="drone_ip" value="$(arg bind_ip)"/>
+    <param name="model" value="2"/>
+    <param name="video_channel" value="$(eval 1 if camera == 'bottom' else 0)"/>
+    <param name="video_codec" value="129"/>
+    <param name="navdata_port" value="$(arg navdata_port)"/>
+    <param name="at_port" value="$(arg at_port)"/>
+    <param name="video_port" value="$(arg video_port)"/>
+    <param name="control_port" value="$(arg control_port)"/>
+    <param name="front_camera_info_url" value="file://$(arg front_calibration)"/>
+    <param name="bottom_camera_info_url" value="file://$(arg bottom_calibration)"/>
+  </node>
+</launch>
