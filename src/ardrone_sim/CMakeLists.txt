@@ -181,6 +181,7 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   add_rostest(test/ros/sim_contract.test DEPENDENCIES ${PROJECT_NAME}_node)
+  add_rostest(test/ros/emulator_flight.test DEPENDENCIES ardrone_emulator_node ${PROJECT_NAME}_worlds)
 
   catkin_run_tests_target(pytest test_generate_floor pytest-test_generate_floor.xml
     COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test/test_generate_floor.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_generate_floor.xml")
