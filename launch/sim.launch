@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- An experiment on the simulator, ending by itself once the flight is done:
        roslaunch launch/sim.launch world:=gym flight:=eight rounds:=1 speed:=1.0 results:=$PWD/results/sim
-     Runs the simulator (simulated clock, use_sim_time), the EKF (ekf:=false to leave it out;
+     Runs the simulator (simulated clock, use_sim_time; or, with emulate_protocol:=true, the
+     simulator behind the AR.Drone 2.0 wire protocol with the real driver against it, on the wall
+     clock, speed 1: include/emulator.launch), the EKF (ekf:=false to leave it out;
      localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
      see include/record_run.launch for the topics and sizes) and RESULTS/run_summary.json. The
@@ -14,6 +16,8 @@
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
+  <arg name="emulate_protocol" default="false"
+       doc="true: ardrone_sim's protocol emulator + the real ardrone_driver_node instead of ardrone_sim_node (wall clock: speed is ignored)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>
   <arg name="rviz" default="false" doc="open rviz"/>
   <arg name="rviz_config" default="$(dirname)/../config/rviz/ardrone.rviz"/>
@@ -31,13 +35,19 @@
   <!-- base_link height above the floor when landed: half the drone's 0.115 m (config/sim.yaml). -->
   <arg name="start_base_height" default="0.0575"/>
   <!-- Wall-clock limit of the whole run: 3 min plus twice the flight's nominal 75 s per round
-       (the simulator's "as fast as possible", speed <= 0, is counted as real time). -->
+       (the simulator's "as fast as possible", speed <= 0, and the emulator are counted as real time). -->
   <arg name="timeout_s"
-       default="$(eval 180.0 + 150.0 * int(arg('rounds')) / (float(arg('speed')) if float(arg('speed')) > 0.0 else 1.0))"/>
+       default="$(eval 180.0 + 150.0 * int(arg('rounds')) / (float(arg('speed')) if float(arg('speed')) > 0.0 and not arg('emulate_protocol') else 1.0))"/>
 
-  <param name="use_sim_time" value="true"/>
+  <param name="use_sim_time" value="$(eval not arg('emulate_protocol'))"/>
 
-  <include file="$(dirname)/include/sim_simulator.launch">
+  <include if="$(arg emulate_protocol)" file="$(dirname)/include/emulator.launch">
+    <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+  </include>
+  <include unless="$(arg emulate_protocol)" file="$(dirname)/include/sim_simulator.launch">
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="start_x" value="$(arg start_x)"/>
