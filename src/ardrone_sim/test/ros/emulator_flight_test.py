@@ -221,7 +221,7 @@ class EmulatorFlight(unittest.TestCase):
         # Forward tilt: ground truth moves +x; the driver's velocity agrees with it.
         x0, y0, _ = self.pose()
         start = rospy.get_time()
-        self.fly(0.3, 0.0, 3.0)
+        self.fly(0.15, 0.0, 3.0)
         end = rospy.get_time()
         x1, y1, _ = self.pose()
         self.assertGreater(x1 - x0, 0.5, "forward: ground truth x %.2f -> %.2f" % (x0, x1))
@@ -235,11 +235,11 @@ class EmulatorFlight(unittest.TestCase):
 
         # Left tilt: +y.
         _, y2, _ = self.pose()
-        self.fly(0.0, 0.3, 2.0)
+        self.fly(0.0, 0.15, 2.0)
         self.assertGreater(self.pose()[1] - y2, 0.2, "left: ground truth y increases")
 
         # Outage mid-flight, with a motion command in force: the driver must report it lost.
-        self.fly(0.3, 0.0, 0.5)
+        self.fly(0.15, 0.0, 0.5)
         pcmd_sequence_before = int(self.diag.value("ardrone_emulator: ardrone_emulator", "last PCMD sequence"))
         self.diag.clear_errors()
         outage_start = rospy.get_time()
