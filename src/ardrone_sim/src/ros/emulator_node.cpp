@@ -159,7 +159,7 @@ bool EmulatorNode::setLinkCallback(std_srvs::SetBool::Request& req, std_srvs::Se
   emulator_->setLinkUp(req.data);
   res.success = true;
   res.message = req.data ? "link up: answering on every port" : "link down: emulated Wi-Fi outage";
-  ROS_WARN_NAMED("link", "ardrone_emulator: %s", res.message.c_str());
+  ROS_WARN_THROTTLE_NAMED(0.1, "link", "ardrone_emulator: %s", res.message.c_str());
   return true;
 }
 

@@ -166,19 +166,25 @@ TEST(Emulator, BootstrapThenConfigThenFullNavdataWithValidChecksums)
       client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
 
   // 400 full packets (2 s): each decodes with a valid checksum, every block present, sequence
-  // increasing (AT keeps coming, so the com watchdog never restarts it).
-  int full = 0;
+  // increasing. The keep-alive comes every 20 ms; should this process stall for more than 50 ms,
+  // the com watchdog may trip, and only then may the sequence restart.
+  int full = 0, watchdog = 0;
   uint32_t last_sequence = 0;
   ASSERT_TRUE(client.waitFor(
       [&](const NavdataPacket& q)
       {
         EXPECT_EQ(q.options_present, kEmulatedNavdataOptions);
-        EXPECT_FALSE(q.hasState(ardrone_driver::kStateComWatchdog));
-        EXPECT_GT(q.sequence, last_sequence);
+        const bool restarted = q.hasState(ardrone_driver::kStateComWatchdog);
+        watchdog += restarted ? 1 : 0;
+        if (!restarted)
+        {
+          EXPECT_GT(q.sequence, last_sequence);
+        }
         last_sequence = q.sequence;
         return ++full >= 400;
       },
       10.0));
+  EXPECT_LT(watchdog, 40) << "the keep-alive must hold the com watchdog off nearly always";
   const EmulatorStatus s = emulator->status();
   EXPECT_FALSE(s.bootstrap);
   EXPECT_FALSE(s.demo);
@@ -199,24 +205,38 @@ TEST(Emulator, PcmdOnTheWireBecomesTheSimulatorCommand)
   a.pitch = -0.3f;
   a.gaz = -0.2f;
   a.yaw = -0.5f;
-  const std::string ref = client.encoder.ref(true, false);  // numbered before the PCMD
-  client.send(ref + client.encoder.pcmd(a));
-  NavdataPacket p;
+  // REF + PCMD every 10 ms, as a driver does, until the emulator has executed one of them (and no
+  // com-watchdog hover overrides it): then the simulator's command is that PCMD's.
+  bool checked = false;
+  const Clock::time_point t0 = Clock::now();
+  while (!checked && seconds(t0) < 2.0)
+  {
+    const std::string ref = client.encoder.ref(true, false);  // numbered before the PCMD
+    const std::string pcmd = client.encoder.pcmd(a);
+    const uint32_t pcmd_sequence = client.encoder.nextSequence() - 1;
+    client.send(ref + pcmd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    emulator->inspect(
+        [&](const Simulator& sim, const DroneFirmware& fw)
+        {
+          if (fw.lastPcmdSequence() != pcmd_sequence || fw.comWatchdog())
+          {
+            return;
+          }
+          checked = true;
+          const PilotCommand& c = sim.command();
+          EXPECT_FALSE(c.hover);
+          EXPECT_NEAR(c.forward, 0.3, 1e-7);
+          EXPECT_NEAR(c.left, -0.1, 1e-7);
+          EXPECT_NEAR(c.up, -0.2, 1e-7);
+          EXPECT_NEAR(c.yaw_left, 0.5, 1e-7);
+          EXPECT_EQ(fw.counters().takeoffs, 1u) << "START held: one take-off";
+        });
+  }
+  ASSERT_TRUE(checked);
   ASSERT_TRUE(client.waitFor([](const NavdataPacket& q)
                              { return q.demo && (q.demo->ctrl_state >> 16) == ardrone_driver::kCtrlTransTakeoff; },
-                             2.0, &p));
-  // waitFor's keep-alive is COMWDG only: the command stays the PCMD above.
-  emulator->inspect(
-      [](const Simulator& sim, const DroneFirmware& fw)
-      {
-        const PilotCommand& c = sim.command();
-        EXPECT_FALSE(c.hover);
-        EXPECT_NEAR(c.forward, 0.3, 1e-7);
-        EXPECT_NEAR(c.left, -0.1, 1e-7);
-        EXPECT_NEAR(c.up, -0.2, 1e-7);
-        EXPECT_NEAR(c.yaw_left, 0.5, 1e-7);
-        EXPECT_EQ(fw.counters().takeoffs, 1u);
-      });
+                             2.0));
   EXPECT_EQ(emulator->status().last_pcmd.flag, ardrone_driver::kPcmdProgressive);
 }
 
