@@ -43,20 +43,16 @@ std::string numberText(double v)
   return os.str();
 }
 
+// A finite decimal number, the whole text (locale-independent).
 bool parseDouble(const std::string& text, double* out)
 {
   std::istringstream is(text);
   is.imbue(std::locale::classic());
   double v = 0.0;
   is >> v;
-  if (!is || !is.eof() || !std::isfinite(v))
+  if (is.fail() || !is.eof() || !std::isfinite(v))
   {
-    // istringstream leaves eof unset when the whole text was consumed exactly at the end only
-    // if nothing follows; anything else (trailing text, NaN, inf) is refused.
-    if (!(is && is.peek() == std::char_traits<char>::eof() && std::isfinite(v)))
-    {
-      return false;
-    }
+    return false;  // not a number, trailing text, NaN or infinity
   }
   *out = v;
   return true;
@@ -555,11 +551,7 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
           return why;
         }
       }
-      *stored = numberText(d);
-      if (bare)
-      {
-        *stored = config_.get(key);
-      }
+      *stored = numberText(d);  // the bare key shows the active copy's value
       return "";
     }
   }

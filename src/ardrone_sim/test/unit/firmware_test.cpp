@@ -427,7 +427,10 @@ TEST(Firmware, ControlKeysReachTheMotionModelAndOutdoorSwitchesTheCopies)
   EXPECT_NEAR(rig.sim->params().motion.euler_angle_max_rad, 0.3, 1e-12);
   EXPECT_NEAR(rig.sim->params().motion.control_yaw_radps, 2.5, 1e-12);
   rig.at(rig.encoder.config("control:outdoor", "maybe"));
-  EXPECT_EQ(rig.firmware->counters().config_rejected, 2u);
+  rig.at(rig.encoder.config("control:euler_angle_max", "0.2rad"));
+  rig.at(rig.encoder.config("control:euler_angle_max", "nan"));
+  EXPECT_EQ(rig.firmware->counters().config_rejected, 4u);
+  EXPECT_NEAR(rig.sim->params().motion.euler_angle_max_rad, 0.3, 1e-12);
 }
 
 TEST(Firmware, MulticonfigKeysNeedTheActiveIds)
