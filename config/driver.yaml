@@ -122,6 +122,10 @@ sonar_field_of_view_rad: 0.45
 # commonly quoted maximum (unverified). Defaults 0.2 and 6.0.
 sonar_min_range_m: 0.2
 sonar_max_range_m: 6.0
+# Highest /ardrone/sonar rate, Hz. The sonar pings at pic:ultrasound_freq (25 Hz at the default 8)
+# while every 200 Hz navdata packet repeats the last echo; publishing each repeat would make the
+# EKF count one echo eight times. 0 = publish on every navdata packet. Default 25.0.
+sonar_rate_hz: 25.0
 
 # --- cameras -------------------------------------------------------------------------------------
 # camera_info_manager URLs (file:///..., package://...). "" = ~/.ros/camera_info/ardrone_front.yaml

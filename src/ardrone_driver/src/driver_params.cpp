@@ -89,6 +89,8 @@ void DriverParams::validate() const
   require(sonar_min_range_m >= 0.0 && sonar_min_range_m < sonar_max_range_m && sonar_max_range_m <= 20.0,
           "sonar ranges must satisfy 0 <= sonar_min_range_m < sonar_max_range_m <= 20 m, got " +
               std::to_string(sonar_min_range_m) + " and " + std::to_string(sonar_max_range_m));
+  require(sonar_rate_hz >= 0.0 && sonar_rate_hz <= 200.0,
+          "sonar_rate_hz must be in [0, 200] Hz (0 = every navdata packet), got " + std::to_string(sonar_rate_hz));
   require(diagnostics_period_s >= 0.05 && diagnostics_period_s <= 5.0,
           "diagnostics_period_s must be in [0.05, 5] s, got " + std::to_string(diagnostics_period_s));
   require(battery_warn_percent >= 0.0 && battery_warn_percent <= 100.0,

@@ -50,6 +50,10 @@ struct DriverParams
   double sonar_field_of_view_rad = 0.45;
   double sonar_min_range_m = 0.2;
   double sonar_max_range_m = 6.0;
+  // The sonar pings at pic:ultrasound_freq (25 Hz at the default 8), while navdata repeats its last
+  // echo at 200 Hz: /ardrone/sonar is published at most this often, so each echo reaches the EKF
+  // about once. 0 publishes on every navdata packet.
+  double sonar_rate_hz = 25.0;
 
   // camera_info_manager URLs ("" = ~/.ros/camera_info/<name>.yaml).
   std::string front_camera_info_url;
@@ -120,6 +124,7 @@ void visitDriverParams(DriverParams& p, V& v)
   v("sonar_field_of_view_rad", p.sonar_field_of_view_rad, false);
   v("sonar_min_range_m", p.sonar_min_range_m, false);
   v("sonar_max_range_m", p.sonar_max_range_m, false);
+  v("sonar_rate_hz", p.sonar_rate_hz, false);
   v("front_camera_info_url", p.front_camera_info_url, false);
   v("bottom_camera_info_url", p.bottom_camera_info_url, false);
   v("diagnostics_period_s", p.diagnostics_period_s, false);

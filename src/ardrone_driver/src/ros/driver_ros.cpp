@@ -237,10 +237,14 @@ void DriverRos::publishNavdata(const NavdataPacket& p, const ros::Time& stamp)
   {
     velocity_pub_.publish(twist);
   }
+  // 2 % slack so that packet jitter does not skip an echo at exactly the sonar's rate.
+  const bool sonar_due = params_.sonar_rate_hz <= 0.0 || last_sonar_stamp_.isZero() || stamp < last_sonar_stamp_ ||
+                         (stamp - last_sonar_stamp_).toSec() >= 0.98 / params_.sonar_rate_hz;
   auto range = boost::make_shared<sensor_msgs::Range>();
-  if (toRangeMsg(p, stamp, params_.sonar_frame_id, params_.sonar_field_of_view_rad, params_.sonar_min_range_m,
-                 params_.sonar_max_range_m, *range))
+  if (sonar_due && toRangeMsg(p, stamp, params_.sonar_frame_id, params_.sonar_field_of_view_rad,
+                              params_.sonar_min_range_m, params_.sonar_max_range_m, *range))
   {
+    last_sonar_stamp_ = stamp;
     sonar_pub_.publish(range);
   }
   auto mag = boost::make_shared<sensor_msgs::MagneticField>();

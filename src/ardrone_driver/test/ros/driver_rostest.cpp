@@ -726,6 +726,17 @@ TEST(Driver, B_NavdataTopicsValuesAndStamps)
   EXPECT_NEAR(v.twist.twist.linear.x, 0.5, 1e-6);
   EXPECT_NEAR(v.twist.twist.linear.y, 0.25, 1e-6);
   EXPECT_DOUBLE_EQ(v.twist.covariance[0], 0.01);
+  // Each echo once: at most config/driver.yaml's sonar_rate_hz (25 Hz) while navdata runs at 200 Hz.
+  g_navdata.clear();
+  g_sonar.clear();
+  ASSERT_TRUE(waitFor([] { return g_navdata.size() >= 200; }, 10.0));
+  const auto sonar = g_sonar.copy();
+  ASSERT_GE(sonar.size(), 2u);
+  for (size_t i = 1; i < sonar.size(); ++i)
+  {
+    EXPECT_GE((sonar[i].first->header.stamp - sonar[i - 1].first->header.stamp).toSec(), 0.98 / 25.0);
+  }
+  EXPECT_LE(sonar.size(), g_navdata.size() / 6);
   const auto& r = *g_sonar.last();
   EXPECT_EQ(r.header.frame_id, "sonar_link");
   EXPECT_NEAR(r.range, 0.805, 1e-6);

@@ -123,6 +123,7 @@ private:
   ros::Publisher imu_pub_;
   ros::Publisher velocity_pub_;
   ros::Publisher sonar_pub_;
+  ros::Time last_sonar_stamp_;  // stamp of the last /ardrone/sonar message (sonar_rate_hz)
   ros::Publisher mag_pub_;
   image_transport::ImageTransport it_;
   image_transport::CameraPublisher front_pub_;
