@@ -13,6 +13,11 @@
   <arg name="control_port" default="5559"/>
   <arg name="navdata_latency_s" default="0.0" doc="subtracted from navdata arrival stamps, s"/>
   <arg name="video_latency_s" default="0.0" doc="subtracted from image arrival stamps, s"/>
+  <arg name="front_calibration" default="$(dirname)/../../config/camera_info/ardrone$(arg model)_front.yaml"
+       doc="camera_info_manager YAML of the front camera"/>
+  <arg name="bottom_calibration" default="$(dirname)/../../config/camera_info/ardrone$(arg model)_bottom.yaml"
+       doc="camera_info_manager YAML of the bottom camera"/>
+  <arg name="euler_angle_max_rad" default="" doc="control:euler_angle_max, rad (empty: config/driver.yaml's value)"/>
   <arg name="output" default="screen"/>
 
   <node pkg="ardrone_driver" type="ardrone_driver_node" name="ardrone_driver" output="$(arg output)" required="false">
@@ -28,7 +33,9 @@
     <param name="control_port" value="$(arg control_port)"/>
     <param name="navdata_latency_s" value="$(arg navdata_latency_s)"/>
     <param name="video_latency_s" value="$(arg video_latency_s)"/>
-    <param name="front_camera_info_url" value="file://$(dirname)/../../config/camera_info/ardrone$(arg model)_front.yaml"/>
-    <param name="bottom_camera_info_url" value="file://$(dirname)/../../config/camera_info/ardrone$(arg model)_bottom.yaml"/>
+    <param name="front_camera_info_url" value="file://$(arg front_calibration)"/>
+    <param name="bottom_camera_info_url" value="file://$(arg bottom_calibration)"/>
+    <param if="$(eval euler_angle_max_rad != '')" name="euler_angle_max_rad" type="double"
+           value="$(arg euler_angle_max_rad)"/>
   </node>
 </launch>

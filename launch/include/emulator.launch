@@ -50,20 +50,18 @@
     <param name="emulator/expected_front_calibration" value="$(arg front_calibration)"/>
   </node>
 
-  <node if="$(arg driver)" pkg="ardrone_driver" type="ardrone_driver_node" name="ardrone_driver" output="$(arg output)">
-    <rosparam file="$(dirname)/../../config/driver.yaml" command="load"/>
-    <rosparam file="$(dirname)/../../config/frames.yaml" command="load"/>
-    <param name="drone_ip" value="$(arg bind_ip)"/>
-    <param name="model" value="2"/>
-    <param name="video_channel" value="$(eval 1 if camera == 'bottom' else 0)"/>
-    <param name="video_codec" value="129"/>
-    <param name="navdata_port" value="$(arg navdata_port)"/>
-    <param name="at_port" value="$(arg at_port)"/>
-    <param name="video_port" value="$(arg video_port)"/>
-    <param name="control_port" value="$(arg control_port)"/>
-    <param name="euler_angle_max_rad" value="$(arg euler_angle_max_rad)"/>
-    <param name="video_latency_s" value="$(arg video_latency_s)"/>
-    <param name="front_camera_info_url" value="file://$(arg front_calibration)"/>
-    <param name="bottom_camera_info_url" value="file://$(arg bottom_calibration)"/>
-  </node>
+  <include if="$(arg driver)" file="$(dirname)/driver.launch">
+    <arg name="drone_ip" value="$(arg bind_ip)"/>
+    <arg name="model" value="2"/>
+    <arg name="camera" value="$(arg camera)"/>
+    <arg name="navdata_port" value="$(arg navdata_port)"/>
+    <arg name="at_port" value="$(arg at_port)"/>
+    <arg name="video_port" value="$(arg video_port)"/>
+    <arg name="control_port" value="$(arg control_port)"/>
+    <arg name="euler_angle_max_rad" value="$(arg euler_angle_max_rad)"/>
+    <arg name="video_latency_s" value="$(arg video_latency_s)"/>
+    <arg name="front_calibration" value="$(arg front_calibration)"/>
+    <arg name="bottom_calibration" value="$(arg bottom_calibration)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 </launch>

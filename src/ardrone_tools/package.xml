@@ -26,6 +26,8 @@
   <exec_depend>std_msgs</exec_depend>
 
   <test_depend>ardrone_autopilot</test_depend>
+  <test_depend>ardrone_driver</test_depend>
+  <test_depend>ardrone_ekf</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
 </package>

@@ -12,6 +12,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = [
     (os.path.join(SUITE, "launch", "sim.launch"), False),
     (os.path.join(SUITE, "launch", "record.launch"), False),
+    (os.path.join(SUITE, "launch", "drone.launch"), False),
+    (os.path.join(SUITE, "launch", "include", "driver.launch"), True),
+    (os.path.join(SUITE, "launch", "include", "emulator.launch"), True),
+    (os.path.join(SUITE, "launch", "include", "ekf.launch"), True),
     (os.path.join(SUITE, "launch", "include", "sim_simulator.launch"), True),
     (os.path.join(SUITE, "launch", "include", "autopilot.launch"), True),
     (os.path.join(SUITE, "launch", "include", "record_run.launch"), True),
