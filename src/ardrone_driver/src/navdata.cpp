@@ -4,35 +4,12 @@
 #include <cstring>
 #include <type_traits>
 
+#include "ardrone_driver/little_endian.h"
+
 namespace ardrone_driver
 {
 namespace
 {
-uint16_t loadU16(const uint8_t* p)
-{
-  return static_cast<uint16_t>(p[0] | (p[1] << 8));
-}
-
-uint32_t loadU32(const uint8_t* p)
-{
-  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) | (static_cast<uint32_t>(p[2]) << 16) |
-         (static_cast<uint32_t>(p[3]) << 24);
-}
-
-void storeU16(uint8_t* p, uint16_t v)
-{
-  p[0] = static_cast<uint8_t>(v & 0xFF);
-  p[1] = static_cast<uint8_t>(v >> 8);
-}
-
-void storeU32(uint8_t* p, uint32_t v)
-{
-  for (int i = 0; i < 4; ++i)
-  {
-    p[i] = static_cast<uint8_t>((v >> (8 * i)) & 0xFF);
-  }
-}
-
 // Reads little-endian scalars in wire order; the caller guarantees the block holds kWireSize bytes.
 struct FieldReader
 {
