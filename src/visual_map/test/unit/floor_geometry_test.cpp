@@ -9,50 +9,23 @@
 #include <string>
 #include <vector>
 
+#include "sample_calibrations.h"
 #include "visual_map/floor_geometry.h"
 
 namespace visual_map
 {
 namespace
 {
+using test::bottomCalibration;
+using test::deg;
+using test::frontCalibration;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double deg(double d)
-{
-  return d * EIGEN_PI / 180.0;
-}
 
 std::string sci(double x)
 {
   std::ostringstream os;
   os << std::scientific << std::setprecision(2) << x;
   return os.str();
-}
-
-CameraIntrinsics bottomCalibration()
-{
-  CameraIntrinsics in;
-  in.fx = 700.5;
-  in.fy = 701.7;
-  in.cx = 319.5;
-  in.cy = 218.7;
-  in.distortion = {{0.018, 0.052, 0.0, 0.0, 0.0}};
-  in.width_px = 640;
-  in.height_px = 360;
-  return in;
-}
-
-CameraIntrinsics frontCalibration()
-{
-  CameraIntrinsics in;
-  in.fx = 569.9;
-  in.fy = 568.0;
-  in.cx = 331.4;
-  in.cy = 135.9;
-  in.distortion = {{-0.527, 0.274, 0.021, -0.0064, 0.0}};
-  in.width_px = 640;
-  in.height_px = 360;
-  return in;
 }
 
 // The bottom mount without its 3 cm lever arm, so that hand derivations start at the lens.
