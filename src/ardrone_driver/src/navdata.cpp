@@ -474,7 +474,11 @@ NavdataStatus NavdataReceiver::receive(const uint8_t* data, size_t size, Navdata
     ++stats_.packets[static_cast<size_t>(status)];
     return status;
   }
-  if ((packet.state & kStateComWatchdog) != 0)
+  // A rebooted drone starts over at sequence 1 in bootstrap mode, and its com-watchdog bit may
+  // already be clear again by then: a bootstrap packet below the last sequence restarts the rule too.
+  const bool rebooted =
+      (packet.state & kStateNavdataBootstrap) != 0 && have_sequence_ && packet.sequence < last_sequence_;
+  if ((packet.state & kStateComWatchdog) != 0 || rebooted)
   {
     have_sequence_ = false;
   }

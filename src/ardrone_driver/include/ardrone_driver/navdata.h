@@ -610,7 +610,8 @@ NavdataStatus decodeNavdata(const uint8_t* data, size_t size, NavdataPacket& out
 
 // Decoder plus the sequence rules (ardrone_protocol.md 1.4, 4.1): a packet whose sequence number
 // is not above the last accepted one is dropped, unless it carries the com-watchdog bit, after
-// which the drone restarts its counter, so the expected sequence resets.
+// which the drone restarts its counter, so the expected sequence resets; a bootstrap packet
+// numbered below the last one (a rebooted drone) resets it too.
 class NavdataReceiver
 {
 public:

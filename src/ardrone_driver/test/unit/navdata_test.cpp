@@ -441,13 +441,19 @@ TEST(NavdataReceiver, SequenceRules)
   EXPECT_EQ(feed(packet(2, 0)), NavdataStatus::kSequenceNotIncreasing);
   r.resetSequence();
   EXPECT_EQ(feed(packet(1, 0)), NavdataStatus::kOk);
+  // A rebooted drone: bootstrap from sequence 1 again, even with its watchdog bit already clear;
+  // a repeated bootstrap packet is still a duplicate.
+  EXPECT_EQ(feed(packet(40, 0)), NavdataStatus::kOk);
+  EXPECT_EQ(feed(packet(1, kStateNavdataBootstrap)), NavdataStatus::kOk);
+  EXPECT_EQ(feed(packet(1, kStateNavdataBootstrap)), NavdataStatus::kSequenceNotIncreasing);
+  EXPECT_EQ(feed(packet(2, 0)), NavdataStatus::kOk);
   std::vector<uint8_t> bad = packet(50, 0);
   bad[8] ^= 0x01;
   EXPECT_EQ(feed(bad), NavdataStatus::kBadChecksum);
-  EXPECT_EQ(r.stats().accepted(), 5u);
-  EXPECT_EQ(r.stats().count(NavdataStatus::kSequenceNotIncreasing), 3u);
+  EXPECT_EQ(r.stats().accepted(), 8u);
+  EXPECT_EQ(r.stats().count(NavdataStatus::kSequenceNotIncreasing), 4u);
   EXPECT_EQ(r.stats().count(NavdataStatus::kBadChecksum), 1u);
-  EXPECT_EQ(r.stats().dropped(), 4u);
+  EXPECT_EQ(r.stats().dropped(), 5u);
 }
 
 TEST(NavdataTime, EncodesElevenBitSecondsAndTwentyOneBitMicroseconds)
