@@ -5,7 +5,11 @@
              round 1, and the RMS error of the last round larger than that of the first (the
              dead-reckoning drift grows, as the paper's Figure 13 dashed lines);
   mode "fixed" (fixes on /localizer/pose): between the first and the last fix, the RMS horizontal
-             error is below ~max_rms_error_m and no fix is rejected.
+             error is below ~max_rms_error_m and no fix is rejected; and the error is compared with
+             the floor the inputs allow: an oracle that, whenever a fix arrives (~fix_latency_s after
+             its stamp), resets to the exact true position at the fix's stamp and then integrates
+             /ardrone/velocity rotated by the true yaw. The EKF's 95th percentile must not exceed
+             ~max_oracle_ratio times the oracle's (it has less: a fix with 1 cm sigma, its own yaw).
 Rounds are counted from the autopilot's status ("<state> target k/N ..."): round r ends when the
 target index first passes r * N / rounds. The figures are printed and, with ~results, written as JSON
 (~trace: every matched sample as text).
@@ -21,7 +25,7 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PoseWithCovarianceStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
@@ -47,6 +51,7 @@ class Flight:
         self.status = ""
         self.diagnostics = {}
         self.fix_t = []
+        self.velocity = []  # (t, vx, vy) in the heading frame, as /ardrone/velocity reports it
 
     def on_truth(self, msg):
         t = msg.header.stamp.to_sec()
@@ -97,6 +102,50 @@ class Flight:
         with self.lock:
             self.fix_t.append(msg.header.stamp.to_sec())
 
+    def on_velocity(self, msg):
+        with self.lock:
+            t = msg.header.stamp.to_sec()
+            if self.velocity and t <= self.velocity[-1][0]:
+                return
+            v = msg.twist.twist.linear
+            self.velocity.append((t, v.x, v.y))
+
+    def oracle_errors(self, samples, fix_latency_s):
+        """Horizontal error of the reset-at-fix dead-reckoning oracle at each sample time."""
+        # Cumulative world-frame displacement integrated from the reported velocity, rotated by the
+        # true yaw (rectangle rule at the 200 Hz velocity rate).
+        times, px, py = [], [], []
+        x = y = 0.0
+        for i, (t, vx, vy) in enumerate(self.velocity):
+            if i > 0:
+                dt = t - self.velocity[i - 1][0]
+                truth = self.truth_at(t)
+                if truth is not None and dt < 0.1:
+                    c, s = math.cos(truth[3]), math.sin(truth[3])
+                    x += (c * vx - s * vy) * dt
+                    y += (s * vx + c * vy) * dt
+            times.append(t)
+            px.append(x)
+            py.append(y)
+
+        def displacement(t):
+            i = max(0, min(len(times) - 1, bisect.bisect_right(times, t) - 1))
+            return px[i], py[i]
+
+        arrivals = [f + fix_latency_s for f in self.fix_t]
+        errors = []
+        for e in samples:
+            k = bisect.bisect_right(arrivals, e[0]) - 1
+            if k < 0:
+                continue
+            origin = self.truth_at(self.fix_t[k])
+            if origin is None:
+                continue
+            d0 = displacement(self.fix_t[k])
+            d1 = displacement(e[0])
+            errors.append(math.hypot(origin[0] + d1[0] - d0[0] - e[6], origin[1] + d1[1] - d0[1] - e[7]))
+        return errors
+
     def on_diagnostics(self, msg):
         with self.lock:
             for status in msg.status:
@@ -125,6 +174,8 @@ class SimDriftCheck(unittest.TestCase):
         mode = rospy.get_param("~mode", "drift")
         rounds = rospy.get_param("~rounds", 2)
         max_rms_error_m = rospy.get_param("~max_rms_error_m", 0.02)
+        max_oracle_ratio = rospy.get_param("~max_oracle_ratio", 1.25)
+        fix_latency_s = rospy.get_param("~fix_latency_s", 0.1)
         timeout_s = rospy.get_param("~timeout_s", 400.0)
         results = rospy.get_param("~results", "")
         flight = Flight(rounds, rospy.get_param("~min_altitude_m", 0.3))
@@ -134,6 +185,7 @@ class SimDriftCheck(unittest.TestCase):
         rospy.Subscriber("/autopilot/done", Bool, flight.on_done, queue_size=1)
         rospy.Subscriber("/diagnostics", DiagnosticArray, flight.on_diagnostics, queue_size=50)
         rospy.Subscriber("/localizer/pose", PoseWithCovarianceStamped, flight.on_fix, queue_size=50)
+        rospy.Subscriber("/ardrone/velocity", TwistWithCovarianceStamped, flight.on_velocity, queue_size=500)
         trace = rospy.get_param("~trace", "")
 
         start = rospy.Time.now()
@@ -192,6 +244,13 @@ class SimDriftCheck(unittest.TestCase):
                 figures["with_fixes_rms_error_xy_m"] = math.sqrt(sum(h * h for h in window) / len(window))
                 figures["with_fixes_p95_error_xy_m"] = window[int(0.95 * (len(window) - 1))]
                 figures["with_fixes_max_error_xy_m"] = window[-1]
+                in_window = [e for e in airborne if flight.fix_t[0] <= e[0] <= flight.fix_t[-1]]
+                oracle = sorted(flight.oracle_errors(in_window, fix_latency_s))
+                if oracle:
+                    figures["oracle_rms_error_xy_m"] = math.sqrt(sum(h * h for h in oracle) / len(oracle))
+                    figures["oracle_p95_error_xy_m"] = oracle[int(0.95 * (len(oracle) - 1))]
+                    figures["oracle_max_error_xy_m"] = oracle[-1]
+                    figures["oracle_samples"] = len(oracle)
         print("EKF on the simulator (%s): %s" % (mode, json.dumps(figures, sort_keys=True)))
         if results:
             with open(results, "w") as f:
@@ -208,6 +267,10 @@ class SimDriftCheck(unittest.TestCase):
             self.assertLess(figures["with_fixes_rms_error_xy_m"], max_rms_error_m,
                             "with fixes the RMS horizontal error is %.3f m: %s"
                             % (figures["with_fixes_rms_error_xy_m"], figures))
+            self.assertGreater(figures.get("oracle_samples", 0), 1000, "too few oracle samples: %s" % figures)
+            self.assertLess(figures["with_fixes_p95_error_xy_m"], max_oracle_ratio * figures["oracle_p95_error_xy_m"],
+                            "the EKF's 95th percentile is more than %.2f x the reset-at-fix oracle's: %s"
+                            % (max_oracle_ratio, figures))
 
 
 if __name__ == "__main__":
