@@ -114,6 +114,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ekf_param_reader ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_options(test_ekf_param_reader PRIVATE ${EKF_WARNINGS})
 
+  add_rostest(test/ros/timer_publishing.test DEPENDENCIES ${PROJECT_NAME}_node)
+
   # On the simulator, two 8-shape rounds each: dead reckoning, and ground-truth fixes 100 ms late. They need
   # ardrone_sim and ardrone_autopilot in the same workspace build (test_depend).
   if(TARGET ardrone_sim_node AND TARGET autopilot_node)
