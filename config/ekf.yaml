@@ -117,9 +117,20 @@ gate_sonar_sigma: 5.0
 gate_pose_sigma: 5.0
 # A sensor input (imu, accelerometer, velocity, sonar) rejected without a break for this long means the
 # filter is off, not the sensor (e.g. a reset while moving): its measurements are then fused without the
-# gate until one passes it again, and counted as "forced" on /diagnostics (s). Fixes never bypass
-# their gate. Default: 0.5.
+# gate until one passes it again, and counted as "forced" on /diagnostics (s). Fixes bypass their gate
+# only through pose recovery below. Default: 0.5.
 gate_recovery_s: 0.5
+# Pose recovery. This many consecutive fixes rejected by their gate, whose innovations (fix minus filter
+# at each fix's stamp) agree with each other within the spreads below, mean the filter is off, not the
+# localizer (a wrong initial_pose, a long stretch of dead reckoning): the filter is re-anchored on the
+# last of them (x, y and yaw released and the fix fused; map -> odom jumps, odom -> base_link does not).
+# Scattered outliers never agree and stay rejected. Logged as a warning and counted as "forced" fixes
+# and "re-anchored on fixes" on /diagnostics. A whole number; 0 = never. Default: 3.
+pose_recovery_fixes: 3
+# Largest distance between the horizontal innovations of those fixes (m). Default: 0.3.
+pose_recovery_spread_m: 0.3
+# Largest difference between their yaw innovations (rad). Default: 0.15.
+pose_recovery_spread_yaw_rad: 0.15
 
 # ---- Sonar ---------------------------------------------------------------------------------------------
 # A sonar reading outside its gate that differs from the predicted range by at least this much (m) is a

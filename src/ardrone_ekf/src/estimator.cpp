@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 
 namespace ardrone_ekf
 {
@@ -18,6 +19,7 @@ void Estimator::restart(double stamp_s)
 {
   base_ = current_ = ekf_.initialState(stamp_s);
   history_.clear();
+  rejected_fixes_.clear();
   started_ = true;
 }
 
@@ -71,7 +73,98 @@ void Estimator::setPose(double stamp_s, const Eigen::Vector4d& xyz_yaw, const Ei
   s.yaw_offset_initialized = false;
   base_ = current_ = s;
   history_.clear();
+  rejected_fixes_.clear();
   started_ = true;
+}
+
+Estimator::FixInnovation Estimator::innovationOf(const FilterState& s, const PoseMeasurement& m) const
+{
+  const double unused = ekf_.params().unused_variance;
+  const bool unknown = m.cov(0, 0) == -1.0 || (m.cov.array() == 0.0).all();
+  FixInnovation in;
+  in.xy = unknown || (m.cov(0, 0) < unused && m.cov(1, 1) < unused);
+  in.yaw = unknown || m.cov(5, 5) < unused;
+  const Eigen::Matrix3d R = m.orientation.normalized().toRotationMatrix();
+  in.fix = Eigen::Vector3d(m.position_m.x(), m.position_m.y(), std::atan2(R(1, 0), R(0, 0)));
+  in.filter = Eigen::Vector3d(s.x(kPx), s.x(kPy), s.x(kYaw));
+  return in;
+}
+
+bool Estimator::recoveryDue() const
+{
+  // The rejected fixes must be one rigid motion of the filter's own track (the filter shifted and
+  // turned, not scattered outliers): equal yaw innovations, and the track between any two fixes,
+  // turned by that yaw innovation, matching the fixes' displacement.
+  const auto& p = ekf_.params();
+  const size_t n = static_cast<size_t>(p.pose_recovery_fixes);
+  if (n == 0 || rejected_fixes_.size() < n)
+  {
+    return false;
+  }
+  const FixInnovation& last = rejected_fixes_.back();
+  const double dyaw = last.yaw ? wrapAngle(last.fix.z() - last.filter.z()) : 0.0;
+  const Eigen::Rotation2Dd turn(dyaw);
+  for (size_t i = 0; i < rejected_fixes_.size(); ++i)
+  {
+    const FixInnovation& a = rejected_fixes_[i];
+    if (a.xy != last.xy || a.yaw != last.yaw)
+    {
+      return false;
+    }
+    if (a.yaw && std::abs(wrapAngle(a.fix.z() - a.filter.z() - dyaw)) > p.pose_recovery_spread_yaw_rad)
+    {
+      return false;
+    }
+    for (size_t j = i + 1; a.xy && j < rejected_fixes_.size(); ++j)
+    {
+      const FixInnovation& b = rejected_fixes_[j];
+      const Eigen::Vector2d fixes = b.fix.head<2>() - a.fix.head<2>();
+      const Eigen::Vector2d track = turn * Eigen::Vector2d(b.filter.head<2>() - a.filter.head<2>());
+      if ((fixes - track).norm() > p.pose_recovery_spread_m)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+UpdateResult Estimator::anchor(FilterState& s, const PoseMeasurement& m) const
+{
+  const FixInnovation f = innovationOf(s, m);
+  const Eigen::Vector3d in(f.fix.x() - f.filter.x(), f.fix.y() - f.filter.y(), wrapAngle(f.fix.z() - f.filter.z()));
+  auto release = [&s](int i, double variance)
+  {
+    s.P.row(i).setZero();
+    s.P.col(i).setZero();
+    s.P(i, i) = variance;
+  };
+  // Prior variances well above the innovation: the fix takes over (gain ~1) and passes its gate.
+  if (f.xy)
+  {
+    const double variance = 4.0 * in.head<2>().squaredNorm() + 1.0;
+    release(kPx, variance);
+    release(kPy, variance);
+  }
+  if (f.yaw)
+  {
+    // The onboard yaw ties yaw and yaw offset: release both, so the next attitude moves the offset.
+    const double variance = 4.0 * in.z() * in.z() + 0.1;
+    release(kYaw, variance);
+    release(kYawOffset, variance + s.P(kYawOffset, kYawOffset));
+  }
+  UpdateResult r = ekf_.update(s, Measurement(m));
+  if (r.outcome == Outcome::kApplied)
+  {
+    r.forced = true;
+    std::ostringstream ss;
+    ss.setf(std::ios::fixed);
+    ss.precision(3);
+    ss << "filter re-anchored on the fix after " << rejected_fixes_.size() << " consistent rejected fixes: moved by ("
+       << in.x() << ", " << in.y() << ") m, " << in.z() << " rad";
+    r.message = ss.str();
+  }
+  return r;
 }
 
 void Estimator::count(Input input, const UpdateResult& r, bool late)
@@ -181,7 +274,31 @@ ProcessResult Estimator::process(const Measurement& m)
   const bool late = it != history_.end();
   FilterState s = it == history_.begin() ? base_ : std::prev(it)->state;
   const bool gap = ekf_.predictTo(s, m);
-  const UpdateResult r = ekf_.update(s, m);
+  UpdateResult r = ekf_.update(s, m);
+  bool anchored = false;
+  if (input == Input::kPose)
+  {
+    const auto& fix = std::get<PoseMeasurement>(m);
+    if (r.outcome == Outcome::kRejected)
+    {
+      rejected_fixes_.push_back(innovationOf(s, fix));
+      while (rejected_fixes_.size() > static_cast<size_t>(ekf_.params().pose_recovery_fixes))
+      {
+        rejected_fixes_.pop_front();
+      }
+      if (recoveryDue())
+      {
+        r = anchor(s, fix);
+        anchored = r.outcome == Outcome::kApplied;
+        reanchors_ += anchored ? 1 : 0;
+        rejected_fixes_.clear();
+      }
+    }
+    else if (r.outcome == Outcome::kApplied)
+    {
+      rejected_fixes_.clear();
+    }
+  }
   count(input, r, late);
   if (r.outcome == Outcome::kInvalid)
   {
@@ -194,14 +311,21 @@ ProcessResult Estimator::process(const Measurement& m)
   {
     ++gaps_;
   }
-  it = history_.insert(it, Entry{m, s});
+  it = history_.insert(it, Entry{m, s, anchored});
   if (late)
   {
     FilterState cur = s;
     for (auto e = std::next(it); e != history_.end(); ++e)
     {
       ekf_.predictTo(cur, e->measurement);
-      ekf_.update(cur, e->measurement);
+      if (e->anchor)
+      {
+        anchor(cur, std::get<PoseMeasurement>(e->measurement));
+      }
+      else
+      {
+        ekf_.update(cur, e->measurement);
+      }
       e->state = cur;
       ++replayed_;
     }
@@ -226,6 +350,10 @@ ProcessResult Estimator::process(const Measurement& m)
     default:
       out.status = Status::kSkipped;
       break;
+  }
+  if (anchored)
+  {
+    out.status = Status::kReanchored;
   }
   if (time_jump)
   {
@@ -265,6 +393,8 @@ const char* statusName(Status status)
       return "before start";
     case Status::kResetTimeJump:
       return "reset (time jump)";
+    case Status::kReanchored:
+      return "re-anchored";
   }
   return "unknown";
 }

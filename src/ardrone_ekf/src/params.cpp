@@ -96,6 +96,15 @@ void EkfParams::validate() const
   requireGate("gate_sonar_sigma", gate_sonar_sigma);
   requireGate("gate_pose_sigma", gate_pose_sigma);
   requirePositive("gate_recovery_s", gate_recovery_s);
+  if (!(pose_recovery_fixes >= 0.0 && pose_recovery_fixes <= 20.0) ||
+      pose_recovery_fixes != std::floor(pose_recovery_fixes))
+  {
+    std::ostringstream ss;
+    ss << "pose_recovery_fixes must be a whole number from 0 (never) to 20, got " << pose_recovery_fixes;
+    throw std::invalid_argument(ss.str());
+  }
+  requirePositive("pose_recovery_spread_m", pose_recovery_spread_m);
+  requirePositive("pose_recovery_spread_yaw_rad", pose_recovery_spread_yaw_rad);
   requirePositive("sonar_step_min_m", sonar_step_min_m);
   for (double v : sonar_mount_xyz_m)
   {

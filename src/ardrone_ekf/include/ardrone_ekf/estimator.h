@@ -16,14 +16,15 @@ namespace ardrone_ekf
 // What process() did with a measurement.
 enum class Status
 {
-  kApplied,       // fused at its stamp (replaying later measurements if it was late)
-  kRejected,      // outside its Mahalanobis gate
-  kSurfaceStep,   // sonar: a change of the surface under the drone
-  kSkipped,       // nothing fused (component unused, input switched off)
-  kInvalid,       // refused: NaN, bad covariance, out of range
-  kTooOld,        // refused: older than the history
-  kBeforeStart,   // refused: older than the last start, reset or set_pose
-  kResetTimeJump  // time went backwards: the filter was reset, then the measurement fused
+  kApplied,        // fused at its stamp (replaying later measurements if it was late)
+  kRejected,       // outside its Mahalanobis gate
+  kSurfaceStep,    // sonar: a change of the surface under the drone
+  kSkipped,        // nothing fused (component unused, input switched off)
+  kInvalid,        // refused: NaN, bad covariance, out of range
+  kTooOld,         // refused: older than the history
+  kBeforeStart,    // refused: older than the last start, reset or set_pose
+  kResetTimeJump,  // time went backwards: the filter was reset, then the measurement fused
+  kReanchored      // a fix after pose_recovery_fixes consistent rejections: the filter re-anchored on it
 };
 
 struct ProcessResult
@@ -41,7 +42,7 @@ struct InputStats
   std::uint64_t applied = 0;
   std::uint64_t late = 0;
   std::uint64_t rejected = 0;
-  std::uint64_t forced = 0;  // fused without the gate (gate recovery)
+  std::uint64_t forced = 0;  // fused without the gate (gate recovery; for fixes: re-anchoring)
   std::uint64_t surface_steps = 0;
   std::uint64_t skipped = 0;
   std::uint64_t invalid = 0;
@@ -98,6 +99,11 @@ public:
   {
     return replayed_;
   }
+  // Times the filter was re-anchored on a fix after consistent rejections.
+  std::uint64_t reanchors() const
+  {
+    return reanchors_;
+  }
   size_t historySize() const
   {
     return history_.size();
@@ -111,10 +117,22 @@ private:
   struct Entry
   {
     Measurement measurement;
-    FilterState state;  // after the measurement
+    FilterState state;    // after the measurement
+    bool anchor = false;  // a fix the filter re-anchored on (replayed as such)
   };
-
-  UpdateResult applyTo(FilterState& s, const Measurement& m);
+  // A rejected fix against the filter at its stamp: x, y (m), yaw (rad) of each, and which the fix measures.
+  struct FixInnovation
+  {
+    Eigen::Vector3d fix = Eigen::Vector3d::Zero();
+    Eigen::Vector3d filter = Eigen::Vector3d::Zero();
+    bool xy = false;
+    bool yaw = false;
+  };
+  FixInnovation innovationOf(const FilterState& s, const PoseMeasurement& m) const;
+  // True when the rejected fixes so far call for re-anchoring (see EkfParams::pose_recovery_fixes).
+  bool recoveryDue() const;
+  // Releases the position and yaw the fix measures and fuses it: the filter takes the fix's pose.
+  UpdateResult anchor(FilterState& s, const PoseMeasurement& m) const;
   void restart(double stamp_s);
   void prune();
   void count(Input input, const UpdateResult& r, bool late);
@@ -124,10 +142,12 @@ private:
   FilterState base_;     // state before the oldest history entry
   FilterState current_;  // state after the newest entry
   std::deque<Entry> history_;
+  std::deque<FixInnovation> rejected_fixes_;  // consecutive rejected fixes, newest last
   std::array<InputStats, static_cast<int>(Input::kCount)> stats_;
   std::uint64_t time_jump_resets_ = 0;
   std::uint64_t gaps_ = 0;
   std::uint64_t replayed_ = 0;
+  std::uint64_t reanchors_ = 0;
 };
 
 const char* statusName(Status status);

@@ -71,8 +71,15 @@ struct EkfParams
   double gate_pose_sigma = 5.0;
   // A sensor input (imu, accel, velocity, sonar) rejected continuously for this long means the filter,
   // not the sensor, is off: its measurements are then fused without the gate until one passes it (s).
-  // Fixes never bypass their gate.
+  // Fixes bypass their gate only through pose recovery below.
   double gate_recovery_s = 0.5;
+  // Pose recovery: this many consecutive fixes rejected by their gate whose innovations (fix minus
+  // filter, at each fix's stamp) agree within pose_recovery_spread_m / pose_recovery_spread_yaw_rad
+  // mean the filter, not the localizer, is off (a wrong initial pose, a long drift): the filter is
+  // re-anchored on the last of them (its x, y, yaw released and the fix fused). A whole number; 0 = never.
+  double pose_recovery_fixes = 3.0;
+  double pose_recovery_spread_m = 0.3;
+  double pose_recovery_spread_yaw_rad = 0.15;
 
   // Sonar. A sonar innovation beyond its gate and at least sonar_step_min_m is a change of the surface
   // under the drone (a box), not of altitude: the surface-height state steps instead of z.
@@ -158,6 +165,9 @@ void forEachParam(EkfParams& p, Visitor&& v)
   v("gate_sonar_sigma", p.gate_sonar_sigma);
   v("gate_pose_sigma", p.gate_pose_sigma);
   v("gate_recovery_s", p.gate_recovery_s);
+  v("pose_recovery_fixes", p.pose_recovery_fixes);
+  v("pose_recovery_spread_m", p.pose_recovery_spread_m);
+  v("pose_recovery_spread_yaw_rad", p.pose_recovery_spread_yaw_rad);
   v("sonar_step_min_m", p.sonar_step_min_m);
   v("sonar_floor_snap", p.sonar_floor_snap);
   v("sonar_mount_xyz_m", p.sonar_mount_xyz_m);

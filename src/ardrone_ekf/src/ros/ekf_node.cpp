@@ -147,6 +147,9 @@ void EkfNode::process(const Measurement& m, bool dead_reckoning_too)
     case Status::kBeforeStart:
       ROS_WARN_THROTTLE_NAMED(kLogPeriodS, logger, "%s", r.message.c_str());
       break;
+    case Status::kReanchored:
+      ROS_WARN_NAMED(logger, "%s: %s", inputName(input), r.message.c_str());
+      break;
     case Status::kResetTimeJump:
       ROS_WARN_THROTTLE_NAMED(1.0, "ardrone_ekf", "%s", r.message.c_str());
       ++resets_;
@@ -432,6 +435,7 @@ void EkfNode::reportFilter(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("history entries", map_filter_->historySize());
   stat.add("replayed measurements", map_filter_->replayedMeasurements());
   stat.add("time-jump resets", map_filter_->timeJumpResets());
+  stat.add("re-anchored on fixes", map_filter_->reanchors());
   stat.add("resets (all)", resets_);
   stat.add("gaps coasted", map_filter_->gaps());
 }

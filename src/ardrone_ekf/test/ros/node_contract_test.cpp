@@ -488,6 +488,37 @@ TEST(NodeContract, TimeGoingBackwardsResetsTheFilter)
   EXPECT_EQ(harness->diagnostic("filter", "time-jump resets"), "1");
 }
 
+TEST(NodeContract, ConsistentlyRejectedFixesReanchorTheMapFilter)
+{
+  // After the reset the filter believes the initial pose (sigma 0.5 m here); the localizer keeps saying
+  // the (hovering) drone is 3.6 m away, beyond the 5-sigma gate. Three such fixes a second apart
+  // re-anchor the map filter.
+  const double x = kInitial[0] + 3.0, y = kInitial[1] + 2.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    harness->fly(200, [](double) { return 0.0; });
+    harness->publishFix(harness->t_ - 0.1, x, y, kYaw, 0.01);
+  }
+  harness->fly(40, [](double) { return 0.0; });
+  nav_msgs::Odometry odom;
+  ASSERT_TRUE(harness->waitForOdometry(harness->t_, &odom));
+  EXPECT_NEAR(odom.pose.pose.position.x, x, 0.02);
+  EXPECT_NEAR(odom.pose.pose.position.y, y, 0.02);
+  EXPECT_NEAR(yawOf(odom.pose.pose.orientation), kYaw, 0.01);
+  // The dead-reckoning frame stayed; map -> odom took the 3.6 m.
+  geometry_msgs::TransformStamped map_odom, odom_base;
+  ASSERT_TRUE(harness->lookup("odom", "base_link", harness->t_, &odom_base));
+  EXPECT_NEAR(odom_base.transform.translation.x, kInitial[0], 0.02);
+  EXPECT_NEAR(odom_base.transform.translation.y, kInitial[1], 0.02);
+  ASSERT_TRUE(harness->lookup("map", "odom", harness->t_, &map_odom));
+  EXPECT_NEAR(std::hypot(map_odom.transform.translation.x, map_odom.transform.translation.y), std::hypot(3.0, 2.0),
+              0.03);
+  harness->flyUntilDiagnostics(0.0);
+  EXPECT_EQ(harness->diagnostic("filter", "re-anchored on fixes"), "1");
+  EXPECT_EQ(harness->diagnostic("localizer pose", "forced"), "1");
+  EXPECT_EQ(harness->diagnostic("localizer pose", "rejected"), "3");  // the outlier above and two of these
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

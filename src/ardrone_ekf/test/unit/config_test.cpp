@@ -75,6 +75,14 @@ TEST(Config, LoaderRefusesMistypedAndMissingKeysAndReportsUnknownOnes)
   EXPECT_DOUBLE_EQ(c.ekf.initial_pose[1], 2.0);
   EXPECT_TRUE(std::isinf(c.ekf.gate_pose_sigma));
   EXPECT_NO_THROW(c.ekf.validate());
+  // pose_recovery_fixes is a count: whole, 0 (never) to 20.
+  EkfParams p = c.ekf;
+  p.pose_recovery_fixes = 2.5;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.pose_recovery_fixes = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.pose_recovery_fixes = 0.0;
+  EXPECT_NO_THROW(p.validate());
 }
 
 }  // namespace ardrone_ekf

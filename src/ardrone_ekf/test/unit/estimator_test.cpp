@@ -328,6 +328,152 @@ TEST(Gap, LongSilenceCoastsAndIsCounted)
   EXPECT_TRUE(est.latest().P.allFinite());
 }
 
+namespace
+{
+// Flies the 8-shape from kT0 to t1 with noise, delivering one fix per second (stamps kT0 + 1, + 2, ...)
+// 100 ms late; fix k is made by make_fix(k, truth at its stamp). Returns each fix's status.
+template <class MakeFix>
+std::vector<Status> flyWithFixes(Estimator& est, const EkfParams& params, double t1, MakeFix&& make_fix)
+{
+  const auto traj = synthetic::figureEight();
+  Noise noise;
+  noise.enabled = true;
+  const auto ms = synthetic::simulate(traj, kT0, t1, noise, params);
+  std::vector<Status> statuses;
+  int k = 1;
+  for (const Measurement& m : ms)
+  {
+    if (kT0 + k < t1 - 0.2 && stampOf(m) > kT0 + k + 0.1)
+    {
+      statuses.push_back(est.process(make_fix(k, traj(kT0 + k))).status);
+      ++k;
+    }
+    est.process(m);
+  }
+  return statuses;
+}
+
+double yawError(const Estimator& est, const Truth& truth)
+{
+  return std::abs(wrapAngle(est.latest().x(kYaw) - truth.rpy(2)));
+}
+}  // namespace
+
+TEST(Recovery, WrongInitialPoseIsReanchoredOnConsistentFixes)
+{
+  const auto traj = synthetic::figureEight();
+  Noise noise;
+  noise.enabled = true;
+  EkfParams params = paramsAt(traj(kT0), noise);
+  // Launched 1.8 m and 0.3 rad away from where the drone is, with the default 1 cm confidence.
+  params.initial_pose[0] += 1.5;
+  params.initial_pose[1] -= 1.0;
+  params.initial_pose[3] += 0.3;
+  Estimator est(params);
+  std::mt19937 rng(11);
+  const auto statuses =
+      flyWithFixes(est, params, 20.0, [&](int, const Truth& t) { return synthetic::makeFix(t, 0.03, 0.02, &rng); });
+  ASSERT_EQ(statuses.size(), 18u);
+  EXPECT_EQ(statuses[0], Status::kRejected);
+  EXPECT_EQ(statuses[1], Status::kRejected);
+  EXPECT_EQ(statuses[2], Status::kReanchored);
+  for (size_t i = 3; i < statuses.size(); ++i)
+  {
+    EXPECT_EQ(statuses[i], Status::kApplied) << "fix " << i;
+  }
+  EXPECT_EQ(est.reanchors(), 1u);
+  EXPECT_EQ(est.stats(Input::kPose).forced, 1u);
+  EXPECT_NE(est.stats(Input::kPose).last_problem.find("re-anchored"), std::string::npos);
+  const Truth end = traj(est.latest().stamp_s);
+  EXPECT_LT((est.latest().position() - end.p).head<2>().norm(), 0.05);
+  EXPECT_LT(yawError(est, end), 0.02);
+}
+
+TEST(Recovery, ReplayThroughTheAnchoringFixKeepsTheAnchor)
+{
+  const auto traj = synthetic::figureEight();
+  Noise noise;
+  noise.enabled = true;
+  EkfParams params = paramsAt(traj(kT0), noise);
+  params.initial_pose[0] += 1.5;
+  params.initial_pose[3] += 0.3;
+  Estimator est(params);
+  std::mt19937 rng(12);
+  // Fix 3 (stamp kT0 + 3) re-anchors; fix 4 then arrives stamped just before it (kT0 + 2.95, 1.15 s
+  // late), so the history is replayed through the anchoring fix.
+  const auto statuses = flyWithFixes(est, params, 6.5,
+                                     [&](int k, const Truth& t)
+                                     {
+                                       const Truth at = k == 4 ? traj(kT0 + 2.95) : t;
+                                       return synthetic::makeFix(at, 0.03, 0.02, &rng);
+                                     });
+  ASSERT_EQ(statuses.size(), 5u);
+  EXPECT_EQ(statuses[2], Status::kReanchored);
+  EXPECT_EQ(statuses[3], Status::kRejected);  // judged against the state before the anchor
+  EXPECT_GT(est.replayedMeasurements(), 100u);
+  // Anchored on fixes 3 and 5 (sigma 3 cm, 0.02 rad); a replay that lost the anchor would be 1.5 m off.
+  const Truth end = traj(est.latest().stamp_s);
+  EXPECT_LT((est.latest().position() - end.p).head<2>().norm(), 0.1)
+      << "the replay lost the anchor: " << est.latest().position().transpose() << " vs " << end.p.transpose();
+  EXPECT_LT(yawError(est, end), 0.06);
+}
+
+TEST(Recovery, ScatteredOutliersNeverReanchor)
+{
+  const auto traj = synthetic::figureEight();
+  Noise noise;
+  noise.enabled = true;
+  const EkfParams params = paramsAt(traj(kT0), noise);
+  Estimator est(params);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> distance(1.0, 4.0);
+  // Fixes 1-8 are wrong matches: 1-4 m off in random directions; then good ones.
+  const auto statuses = flyWithFixes(est, params, 14.0,
+                                     [&](int k, const Truth& t)
+                                     {
+                                       PoseMeasurement fix = synthetic::makeFix(t, 0.03, 0.02, &rng);
+                                       if (k <= 8)
+                                       {
+                                         const double a = angle(rng);
+                                         const double d = distance(rng);
+                                         fix.position_m += Eigen::Vector3d(d * std::cos(a), d * std::sin(a), 0.0);
+                                       }
+                                       return fix;
+                                     });
+  ASSERT_EQ(statuses.size(), 12u);
+  for (size_t i = 0; i < 8; ++i)
+  {
+    EXPECT_EQ(statuses[i], Status::kRejected) << "outlier " << i;
+  }
+  for (size_t i = 8; i < statuses.size(); ++i)
+  {
+    EXPECT_EQ(statuses[i], Status::kApplied) << "fix " << i;
+  }
+  EXPECT_EQ(est.reanchors(), 0u);
+  EXPECT_LT((est.latest().position() - traj(est.latest().stamp_s).p).head<2>().norm(), 0.05);
+}
+
+TEST(Recovery, ZeroFixesSwitchesRecoveryOff)
+{
+  const auto traj = synthetic::figureEight();
+  Noise noise;
+  noise.enabled = true;
+  EkfParams params = paramsAt(traj(kT0), noise);
+  params.initial_pose[0] += 1.5;
+  params.pose_recovery_fixes = 0.0;
+  Estimator est(params);
+  std::mt19937 rng(14);
+  const auto statuses =
+      flyWithFixes(est, params, 8.0, [&](int, const Truth& t) { return synthetic::makeFix(t, 0.03, 0.02, &rng); });
+  ASSERT_EQ(statuses.size(), 6u);
+  for (Status st : statuses)
+  {
+    EXPECT_EQ(st, Status::kRejected);
+  }
+  EXPECT_EQ(est.reanchors(), 0u);
+}
+
 }  // namespace ardrone_ekf
 
 int main(int argc, char** argv)
