@@ -39,6 +39,8 @@ follower:
   final_hold_s: 1.0                 # hold at the last waypoint at least this long before landing, s; default 1
   settle_speed_mps: 0.05            # ... and until slower than this and within acceptance_radius_m, m/s; default 0.05
   settle_timeout_s: 10.0            # ... but land at most this long after final_hold_s, s; default 10
+  leg_timeout_margin_s: 20.0        # a leg not flown within 2 x length / speed + this is unreachable: land
+                                    # and fail, s; default 20
 
 # Velocity-tracking controller. cmd_vel's linear.x/y are tilt set-points (fractions of the
 # drone's euler_angle_max), so the controller inverts eq. 18 (v = 0.2967 s theta_max) as a

@@ -116,6 +116,7 @@ std::vector<ParamSpec> paramTable(AutopilotConfig* c)
       {"follower/final_hold_s", false, &c->follower.final_hold_s},
       {"follower/settle_speed_mps", false, &c->follower.settle_speed_mps},
       {"follower/settle_timeout_s", false, &c->follower.settle_timeout_s},
+      {"follower/leg_timeout_margin_s", false, &c->follower.leg_timeout_margin_s},
       {"controller/speed_per_tilt_mps", false, &c->controller.speed_per_tilt_mps},
       {"controller/velocity_kp", false, &c->controller.velocity_kp},
       {"controller/velocity_ki", false, &c->controller.velocity_ki},

@@ -52,6 +52,7 @@ void FollowerParams::validate() const
   {
     throw std::invalid_argument("follower params: settle_timeout_s must be a finite number >= 0");
   }
+  requirePositive(leg_timeout_margin_s, "leg_timeout_margin_s");
   if (!(pose_loss_land_s > pose_timeout_s))
   {
     throw std::invalid_argument("follower params: pose_loss_land_s must be greater than pose_timeout_s");
@@ -173,6 +174,15 @@ void WaypointFollower::advance(double now_s)
 {
   leg_start_ = xy(path_[target_]);
   ++target_;
+  startLeg(now_s);
+}
+
+void WaypointFollower::startLeg(double now_s)
+{
+  const Waypoint& w = path_[target_];
+  const double from_z = has_pose_ ? pose_.p_map_m.z() : w.z_m;
+  const double length = std::hypot((xy(w) - leg_start_).norm(), w.z_m - from_z);
+  leg_deadline_s_ = now_s + 2.0 * length / w.speed_mps + params_.leg_timeout_margin_s;
   enter(FollowerState::kFlying, now_s);
 }
 
@@ -231,7 +241,7 @@ FollowerOutput WaypointFollower::update(double now_s)
     {
       leg_start_ = has_pose_ ? Eigen::Vector2d(pose_.p_map_m.head<2>()) : xy(path_.front());
       controller_.reset();
-      enter(FollowerState::kFlying, now_s);
+      startLeg(now_s);
     }
     else if (now_s - state_since_s_ > params_.takeoff_timeout_s)
     {
@@ -289,6 +299,20 @@ FollowerOutput WaypointFollower::update(double now_s)
   {
     const double distance = (xy(w) - pose_.p_map_m.head<2>()).norm();
     const double dz = std::abs(w.z_m - pose_.p_map_m.z());
+    if (now_s > leg_deadline_s_)
+    {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(2) << "waypoint " << target_ + 1 << "/" << path_.size();
+      if (!w.name.empty())
+      {
+        s << " (" << w.name << ")";
+      }
+      s << " at (" << w.x_m << ", " << w.y_m << ", " << w.z_m << ") not reached in time: still " << distance
+        << " m away, " << dz
+        << " m off in altitude (unreachable? leg_timeout_margin_s = " << params_.leg_timeout_margin_s << " s)";
+      abort(now_s, s.str());
+      return update(now_s);
+    }
     if (distance < params_.acceptance_radius_m && dz < params_.altitude_tolerance_m)
     {
       if (w.hold_s > 0.0 || last)

@@ -27,6 +27,9 @@ struct FollowerParams
   double final_hold_s = 1.0;                 // hold at the last waypoint at least this long
   double settle_speed_mps = 0.05;            // ... and until slower than this (and within the radius)
   double settle_timeout_s = 10.0;            // ... but land at most this long after final_hold_s
+  // A leg not flown within twice its length at its speed plus this margin is unreachable (an obstacle,
+  // wind, a pose source off): land and fail rather than push on for ever.
+  double leg_timeout_margin_s = 20.0;
 
   void validate() const;
 };
@@ -124,6 +127,8 @@ public:
 private:
   void enter(FollowerState state, double now_s);
   void advance(double now_s);
+  // Starts the leg from leg_start_ to the target waypoint: the flying state and its deadline.
+  void startLeg(double now_s);
   bool poseFresh(double now_s) const;
   Eigen::Vector2d legVelocity() const;
   Eigen::Vector2d holdVelocity() const;
@@ -148,6 +153,7 @@ private:
   size_t target_ = 0;
   Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();
   double hold_until_s_ = 0.0;
+  double leg_deadline_s_ = 0.0;
   bool action_sent_ = false;  // take-off or land sent for the current state
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,6 +32,7 @@ public:
   double takeoff_rate_mps = 0.5;
   double takeoff_altitude_m = 0.7;
   bool responds_to_takeoff = true;
+  double wall_x_m = std::numeric_limits<double>::infinity();  // a wall the drone cannot pass (x <= wall_x_m)
 
   Eigen::Vector3d p_m = Eigen::Vector3d::Zero();
   Eigen::Vector2d v_mps = Eigen::Vector2d::Zero();  // map frame
@@ -97,6 +99,11 @@ public:
     }
     v_mps += (v_target - v_mps) * (1.0 - std::exp(-dt_s / tau_s));
     p_m.head<2>() += v_mps * dt_s;
+    if (p_m.x() > wall_x_m)
+    {
+      p_m.x() = wall_x_m;
+      v_mps.x() = std::min(0.0, v_mps.x());
+    }
     p_m.z() = std::max(0.0, p_m.z() + vz_mps * dt_s);
     yaw_rad += yaw_rate * dt_s;
   }

@@ -221,6 +221,42 @@ TEST(WaypointFollower, TakeoffTimeoutLandsAndFails)
   EXPECT_LT(log.end_s, 5.0 + 1.0);
 }
 
+TEST(WaypointFollower, UnreachableWaypointTimesOutLandsAndFails)
+{
+  // A wall at x = 3 m stands between A (0, 1) and F (6, 1): the 6 m leg at 0.5 m/s should take 12 s.
+  test::TestDrone drone;
+  drone.p_m = Eigen::Vector3d(0.0, 1.0, 0.0);
+  drone.wall_x_m = 3.0;
+  FollowerParams params;
+  WaypointFollower follower(params, ControllerParams(), {wp("A", 0, 1), wp("F", 6, 1), wp("A", 0, 1)});
+  const test::FlightLog log = test::fly(&follower, &drone, kDt, 200.0);
+  ASSERT_TRUE(follower.done()) << follower.statusText(log.end_s);
+  EXPECT_FALSE(follower.succeeded());
+  EXPECT_NE(follower.failure().find("waypoint 2/3 (F) at (6.00, 1.00, 0.80) not reached in time"), std::string::npos)
+      << follower.failure();
+  EXPECT_NE(follower.failure().find("3.00 m away"), std::string::npos) << follower.failure();
+  EXPECT_EQ(log.lands, 1);
+  EXPECT_LT(drone.p_m.z(), params.landed_altitude_m);
+  // Landing starts when the leg A -> F (begun once A was reached) has run 2 x 12 s + the margin.
+  double leg_from = -1.0;
+  double landing_at = -1.0;
+  for (size_t k = 0; k < log.t_s.size(); ++k)
+  {
+    if (leg_from < 0.0 && log.target[k] == 1 && log.state[k] == FollowerState::kFlying)
+    {
+      leg_from = log.t_s[k];
+    }
+    if (landing_at < 0.0 && log.state[k] == FollowerState::kLanding)
+    {
+      landing_at = log.t_s[k];
+    }
+  }
+  ASSERT_GT(leg_from, 0.0);
+  EXPECT_NEAR(landing_at - leg_from, 2.0 * 12.0 + params.leg_timeout_margin_s, 0.5);
+  // It never went for the last waypoint.
+  EXPECT_EQ(*std::max_element(log.target.begin(), log.target.end()), 1u);
+}
+
 TEST(WaypointFollower, RefusesNonFiniteAndOutOfOrderPoses)
 {
   WaypointFollower follower(FollowerParams(), ControllerParams(), eight());
