@@ -1,6 +1,7 @@
 #include "ardrone_sim/ros/sim_node.h"
 
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <thread>
 #include <utility>
@@ -71,6 +72,8 @@ SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   services_.push_back(nh_.advertiseService("ardrone/setcamchannel", &SimNode::setCamChannelCallback, this));
   services_.push_back(nh_.advertiseService("ardrone/flattrim", &SimNode::flatTrimCallback, this));
   publishStaticTransforms();
+  updater_.setHardwareID("ardrone_sim");
+  updater_.add("ardrone_sim: simulation", this, &SimNode::reportSimulation);
 
   ROS_INFO_STREAM_NAMED("startup", "ardrone_sim: AR.Drone "
                                        << config_.sim.sensors.drone_model << " in '" << world_file << "' ("
@@ -105,6 +108,9 @@ void SimNode::cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg)
     ROS_WARN_THROTTLE_NAMED(1.0, "cmd_vel", "ardrone_sim: cmd_vel component outside [-1, 1] clamped");
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  ++commands_;
+  commands_refused_ += c.non_finite ? 1 : 0;
+  commands_clamped_ += !c.non_finite && c.clamped ? 1 : 0;
   sim_->setCommand(c.command);
   have_command_ = true;
   last_command_time_s_ = sim_->time();
@@ -184,12 +190,17 @@ void SimNode::stepOnce()
     {
       sim_->setCommand(PilotCommand());
       command_timed_out_ = true;
+      ++command_timeouts_;
       ROS_WARN_NAMED("cmd_vel", "ardrone_sim: no cmd_vel for %.2f s: hover", timeout);
     }
     sim_->step();
     sample = sim_->sensors();
     truth = sim_->truth();
     frames = sim_->takeFrames();
+    frames_published_ += frames.size();
+    flight_state_ = truth.flight_state;
+    battery_percent_ = sample.battery_percent;
+    altitude_m_ = truth.position_m.z();
   }
 
   const double t = truth.time_s;
@@ -231,6 +242,50 @@ void SimNode::stepOnce()
     sensor_msgs::CameraInfoPtr info = toCameraInfoMsg(sim_->camera(f.camera), image->header.stamp, frame_id);
     (bottom ? bottom_pub_ : front_pub_).publish(image, info);
   }
+  updater_.update();
+}
+
+void SimNode::reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double sim_s = sim_->time();
+  const double wall_s = ros::WallTime::now().toSec();
+  const double requested = config_.node.speed;
+  double factor = std::nan("");
+  if (report_sim_s_ >= 0.0 && wall_s > report_wall_s_)
+  {
+    factor = (sim_s - report_sim_s_) / (wall_s - report_wall_s_);
+  }
+  report_sim_s_ = sim_s;
+  report_wall_s_ = wall_s;
+  if (flight_state_ == FlightState::kEmergency)
+  {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "emergency: motors cut (publish ardrone/reset to clear)");
+  }
+  else if (battery_percent_ <= config_.sim.motion.battery_low_percent)
+  {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "battery low: %.0f %%", battery_percent_);
+  }
+  else if (requested > 0.0 && std::isfinite(factor) && factor < 0.8 * requested)
+  {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "running at %.2fx real time, %.2fx requested", factor,
+                  requested);
+  }
+  else
+  {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s", toString(flight_state_));
+  }
+  stat.add("sim time (s)", sim_s);
+  stat.add("requested speed (x real time, 0 = as fast as possible)", requested);
+  stat.add("real-time factor", factor);
+  stat.add("flight state", toString(flight_state_));
+  stat.add("altitude (m)", altitude_m_);
+  stat.add("battery (%)", battery_percent_);
+  stat.add("camera frames published", frames_published_);
+  stat.add("cmd_vel received", commands_);
+  stat.add("cmd_vel refused (NaN/inf)", commands_refused_);
+  stat.add("cmd_vel clamped", commands_clamped_);
+  stat.add("cmd_vel timeouts (hover)", command_timeouts_);
 }
 
 void SimNode::run()

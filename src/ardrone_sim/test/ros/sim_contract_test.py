@@ -2,7 +2,8 @@
 """Contract of ardrone_sim_node: the driver's topics with their types, frame ids and rates, /clock,
 the static sensor mounts, take-off to a flying navdata state, cmd_vel forward moving the ground
 truth forward (+x of base_link) with the velocity topic agreeing within the noise, the hover
-rule for NaN and for a cmd_vel timeout, the camera services, landing and the emergency toggle.
+rule for NaN and for a cmd_vel timeout, the camera services, landing and the emergency toggle, and
+what /diagnostics then reports.
 """
 import math
 import os
@@ -16,6 +17,7 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist, TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -216,7 +218,28 @@ class SimContract(unittest.TestCase):
         self.send(self.reset, Empty(), 1)
         self.wait_for(lambda: not self.navdata().emergency, 1.0, "emergency cleared by a second reset")
 
-    def test_4_bad_parameters_are_fatal(self):
+    def test_4_diagnostics(self):
+        # After test_3: three NaN commands refused, at least one cmd_vel timeout, landed, emergency cleared.
+        deadline = rospy.Time.now() + rospy.Duration(5.0)
+        status = None
+        while status is None and rospy.Time.now() < deadline:
+            msg = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=10.0)
+            status = next((s for s in msg.status if s.name.endswith("ardrone_sim: simulation")), None)
+        self.assertIsNotNone(status, "no 'ardrone_sim: simulation' status on /diagnostics")
+        values = {kv.key: kv.value for kv in status.values}
+        self.assertEqual(status.level, DiagnosticStatus.OK, status.message)
+        self.assertEqual(status.hardware_id, "ardrone_sim")
+        self.assertEqual(values["flight state"], "landed")
+        self.assertGreaterEqual(int(values["cmd_vel refused (NaN/inf)"]), 3)
+        self.assertGreaterEqual(int(values["cmd_vel timeouts (hover)"]), 1)
+        self.assertGreater(int(values["cmd_vel received"]), 50)
+        self.assertGreater(int(values["camera frames published"]), 10)
+        self.assertEqual(float(values["requested speed (x real time, 0 = as fast as possible)"]), 2.0)
+        factor = float(values["real-time factor"])
+        self.assertTrue(math.isfinite(factor) and factor > 0.0, values["real-time factor"])
+        self.assertLess(float(values["battery (%)"]), 100.0)  # drained by the flight
+
+    def test_5_bad_parameters_are_fatal(self):
         node = roslib.packages.find_node("ardrone_sim", "ardrone_sim_node")[0]
         frames = "_frames_file:=" + rospy.get_param("~frames_file")
         cases = [

@@ -1,11 +1,13 @@
 #ifndef ARDRONE_SIM_ROS_SIM_NODE_H
 #define ARDRONE_SIM_ROS_SIM_NODE_H
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include <ardrone_msgs/CamSelect.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
@@ -24,7 +26,8 @@ namespace ardrone_sim
 // sonar, mag, the active camera's image_raw + camera_info (stamp = capture time, published
 // after the video latency), /ground_truth/odometry (+ tf map -> ground_truth) and the static
 // sensor mounts; takes cmd_vel (ardrone_autonomy semantics, timeout -> hover), takeoff, land,
-// reset, and serves togglecam, setcamchannel, flattrim.
+// reset, and serves togglecam, setcamchannel, flattrim. /diagnostics: the real-time factor reached
+// against `speed`, flight state, battery, and the counts of cmd_vel refused, clamped and timed out.
 class SimNode
 {
 public:
@@ -51,6 +54,7 @@ private:
   // One model step: apply the queued inputs, step, publish what is due.
   void stepOnce();
   void publishStaticTransforms();
+  void reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -80,6 +84,20 @@ private:
 
   double next_navdata_s_ = 0.0;
   double next_truth_s_ = 0.0;
+
+  diagnostic_updater::Updater updater_;
+  // What the diagnostics report (guarded by mutex_).
+  std::uint64_t commands_ = 0;
+  std::uint64_t commands_refused_ = 0;
+  std::uint64_t commands_clamped_ = 0;
+  std::uint64_t command_timeouts_ = 0;
+  std::uint64_t frames_published_ = 0;
+  FlightState flight_state_ = FlightState::kLanded;
+  double battery_percent_ = 100.0;
+  double altitude_m_ = 0.0;
+  // Real-time factor over the last report: sim and wall seconds at the previous one.
+  double report_sim_s_ = -1.0;
+  double report_wall_s_ = 0.0;
 };
 
 }  // namespace ardrone_sim
