@@ -40,11 +40,6 @@ struct Selection
   MeasMat R;
 };
 
-bool isUnknownCovariance(const Eigen::Ref<const Eigen::MatrixXd>& cov)
-{
-  return cov(0, 0) == -1.0 || (cov.array() == 0.0).all();
-}
-
 // Picks the fused components of a message covariance: unknown -> configured sigmas; a variance at or
 // above `unused` -> not measured; a zero variance -> configured sigma. Returns "" or the reason the
 // covariance is refused (NaN, negative variance, not symmetric positive definite).
@@ -731,9 +726,7 @@ UpdateResult Ekf::updateSonar(FilterState& s, const SonarMeasurement& m, double 
   {
     FilterState floor = s;
     floor.x(kSurface) = 0.0;
-    floor.P.row(kSurface).setZero();
-    floor.P.col(kSurface).setZero();
-    floor.P(kSurface, kSurface) = params_.initial_sigma_surface_m * params_.initial_sigma_surface_m;
+    floor.release(kSurface, params_.initial_sigma_surface_m * params_.initial_sigma_surface_m);
     MeasVec nu0(1);
     nu0(0) = m.range_m - z_sonar / c;
     const UpdateResult r0 = kalmanUpdate(floor, nu0, jacobian(z_sonar), Rm, gate_sigma);

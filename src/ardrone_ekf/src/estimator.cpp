@@ -57,8 +57,7 @@ void Estimator::setPose(double stamp_s, const Eigen::Vector4d& xyz_yaw, const Ei
   for (int i = 0; i < 4; ++i)
   {
     s.x(idx[i]) = i == 3 ? wrapAngle(xyz_yaw(i)) : xyz_yaw(i);
-    s.P.row(idx[i]).setZero();
-    s.P.col(idx[i]).setZero();
+    s.release(idx[i], cov(i, i));
   }
   for (int i = 0; i < 4; ++i)
   {
@@ -67,9 +66,7 @@ void Estimator::setPose(double stamp_s, const Eigen::Vector4d& xyz_yaw, const Ei
       s.P(idx[i], idx[j]) = cov(i, j);
     }
   }
-  s.P.row(kYawOffset).setZero();
-  s.P.col(kYawOffset).setZero();
-  s.P(kYawOffset, kYawOffset) = 1.0;
+  s.release(kYawOffset, 1.0);
   s.yaw_offset_initialized = false;
   base_ = current_ = s;
   history_.clear();
@@ -80,12 +77,11 @@ void Estimator::setPose(double stamp_s, const Eigen::Vector4d& xyz_yaw, const Ei
 Estimator::FixInnovation Estimator::innovationOf(const FilterState& s, const PoseMeasurement& m) const
 {
   const double unused = ekf_.params().unused_variance;
-  const bool unknown = m.cov(0, 0) == -1.0 || (m.cov.array() == 0.0).all();
+  const bool unknown = isUnknownCovariance(m.cov);
   FixInnovation in;
   in.xy = unknown || (m.cov(0, 0) < unused && m.cov(1, 1) < unused);
   in.yaw = unknown || m.cov(5, 5) < unused;
-  const Eigen::Matrix3d R = m.orientation.normalized().toRotationMatrix();
-  in.fix = Eigen::Vector3d(m.position_m.x(), m.position_m.y(), std::atan2(R(1, 0), R(0, 0)));
+  in.fix = Eigen::Vector3d(m.position_m.x(), m.position_m.y(), rpyFromQuaternion(m.orientation)(2));
   in.filter = Eigen::Vector3d(s.x(kPx), s.x(kPy), s.x(kYaw));
   return in;
 }
@@ -133,25 +129,20 @@ UpdateResult Estimator::anchor(FilterState& s, const PoseMeasurement& m) const
 {
   const FixInnovation f = innovationOf(s, m);
   const Eigen::Vector3d in(f.fix.x() - f.filter.x(), f.fix.y() - f.filter.y(), wrapAngle(f.fix.z() - f.filter.z()));
-  auto release = [&s](int i, double variance)
-  {
-    s.P.row(i).setZero();
-    s.P.col(i).setZero();
-    s.P(i, i) = variance;
-  };
   // Prior variances well above the innovation: the fix takes over (gain ~1) and passes its gate.
   if (f.xy)
   {
     const double variance = 4.0 * in.head<2>().squaredNorm() + 1.0;
-    release(kPx, variance);
-    release(kPy, variance);
+    s.release(kPx, variance);
+    s.release(kPy, variance);
   }
   if (f.yaw)
   {
     // The onboard yaw ties yaw and yaw offset: release both, so the next attitude moves the offset.
     const double variance = 4.0 * in.z() * in.z() + 0.1;
-    release(kYaw, variance);
-    release(kYawOffset, variance + s.P(kYawOffset, kYawOffset));
+    const double offset_variance = variance + s.P(kYawOffset, kYawOffset);
+    s.release(kYaw, variance);
+    s.release(kYawOffset, offset_variance);
   }
   UpdateResult r = ekf_.update(s, Measurement(m));
   if (r.outcome == Outcome::kApplied)

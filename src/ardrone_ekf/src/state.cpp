@@ -67,6 +67,18 @@ Eigen::Quaterniond FilterState::orientation() const
                             Eigen::AngleAxisd(x(kRoll), Eigen::Vector3d::UnitX()));
 }
 
+void FilterState::release(int i, double variance)
+{
+  P.row(i).setZero();
+  P.col(i).setZero();
+  P(i, i) = variance;
+}
+
+bool isUnknownCovariance(const Eigen::Ref<const Eigen::MatrixXd>& cov)
+{
+  return cov(0, 0) == -1.0 || (cov.array() == 0.0).all();
+}
+
 double stampOf(const Measurement& m)
 {
   return std::visit([](const auto& v) { return v.stamp_s; }, m);

@@ -75,6 +75,8 @@ enum class Input : int
 
 double stampOf(const Measurement& m);
 Input inputOf(const Measurement& m);
+// True for the "unknown" covariance of the convention above (all zeros, or -1 in element (0, 0)).
+bool isUnknownCovariance(const Eigen::Ref<const Eigen::MatrixXd>& cov);
 const char* inputName(Input input);
 
 }  // namespace ardrone_ekf

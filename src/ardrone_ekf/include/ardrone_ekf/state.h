@@ -66,6 +66,8 @@ struct FilterState
   }
   // Orientation of base_link in map.
   Eigen::Quaterniond orientation() const;
+  // Forgets what the filter knew of state i: no covariance with any other state, variance `variance`.
+  void release(int i, double variance);
 };
 
 // Wraps an angle to (-pi, pi].
