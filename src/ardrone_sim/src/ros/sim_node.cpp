@@ -198,9 +198,6 @@ void SimNode::stepOnce()
     truth = sim_->truth();
     frames = sim_->takeFrames();
     frames_published_ += frames.size();
-    flight_state_ = truth.flight_state;
-    battery_percent_ = sample.battery_percent;
-    altitude_m_ = truth.position_m.z();
   }
 
   const double t = truth.time_s;
@@ -258,13 +255,15 @@ void SimNode::reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat
   }
   report_sim_s_ = sim_s;
   report_wall_s_ = wall_s;
-  if (flight_state_ == FlightState::kEmergency)
+  const FlightState flight_state = sim_->truth().flight_state;
+  const double battery_percent = sim_->sensors().battery_percent;
+  if (flight_state == FlightState::kEmergency)
   {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "emergency: motors cut (publish ardrone/reset to clear)");
   }
-  else if (battery_percent_ <= config_.sim.motion.battery_low_percent)
+  else if (battery_percent <= config_.sim.motion.battery_low_percent)
   {
-    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "battery low: %.0f %%", battery_percent_);
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "battery low: %.0f %%", battery_percent);
   }
   else if (requested > 0.0 && std::isfinite(factor) && factor < 0.8 * requested)
   {
@@ -273,14 +272,14 @@ void SimNode::reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat
   }
   else
   {
-    stat.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s", toString(flight_state_));
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s", toString(flight_state));
   }
   stat.add("sim time (s)", sim_s);
   stat.add("requested speed (x real time, 0 = as fast as possible)", requested);
   stat.add("real-time factor", factor);
-  stat.add("flight state", toString(flight_state_));
-  stat.add("altitude (m)", altitude_m_);
-  stat.add("battery (%)", battery_percent_);
+  stat.add("flight state", toString(flight_state));
+  stat.add("altitude (m)", sim_->truth().position_m.z());
+  stat.add("battery (%)", battery_percent);
   stat.add("camera frames published", frames_published_);
   stat.add("cmd_vel received", commands_);
   stat.add("cmd_vel refused (NaN/inf)", commands_refused_);

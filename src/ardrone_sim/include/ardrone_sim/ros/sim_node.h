@@ -92,9 +92,6 @@ private:
   std::uint64_t commands_clamped_ = 0;
   std::uint64_t command_timeouts_ = 0;
   std::uint64_t frames_published_ = 0;
-  FlightState flight_state_ = FlightState::kLanded;
-  double battery_percent_ = 100.0;
-  double altitude_m_ = 0.0;
   // Real-time factor over the last report: sim and wall seconds at the previous one.
   double report_sim_s_ = -1.0;
   double report_wall_s_ = 0.0;
