@@ -302,13 +302,9 @@ FollowerOutput WaypointFollower::update(double now_s)
     if (now_s > leg_deadline_s_)
     {
       std::ostringstream s;
-      s << std::fixed << std::setprecision(2) << "waypoint " << target_ + 1 << "/" << path_.size();
-      if (!w.name.empty())
-      {
-        s << " (" << w.name << ")";
-      }
-      s << " at (" << w.x_m << ", " << w.y_m << ", " << w.z_m << ") not reached in time: still " << distance
-        << " m away, " << dz
+      s << std::fixed << std::setprecision(2) << "waypoint ";
+      describeTarget(s);
+      s << " not reached in time: still " << distance << " m away, " << dz
         << " m off in altitude (unreachable? leg_timeout_margin_s = " << params_.leg_timeout_margin_s << " s)";
       abort(now_s, s.str());
       return update(now_s);
@@ -352,6 +348,17 @@ FollowerOutput WaypointFollower::update(double now_s)
   return out;
 }
 
+void WaypointFollower::describeTarget(std::ostream& s) const
+{
+  const Waypoint& w = path_[std::min(target_, path_.size() - 1)];
+  s << target_ + 1 << "/" << path_.size();
+  if (!w.name.empty())
+  {
+    s << " (" << w.name << ")";
+  }
+  s << " at (" << w.x_m << ", " << w.y_m << ", " << w.z_m << ")";
+}
+
 std::string WaypointFollower::statusText(double now_s) const
 {
   std::ostringstream s;
@@ -359,12 +366,8 @@ std::string WaypointFollower::statusText(double now_s) const
   if (state_ != FollowerState::kIdle)
   {
     const Waypoint& w = path_[std::min(target_, path_.size() - 1)];
-    s << " target " << target_ + 1 << "/" << path_.size();
-    if (!w.name.empty())
-    {
-      s << " (" << w.name << ")";
-    }
-    s << " at (" << w.x_m << ", " << w.y_m << ", " << w.z_m << ")";
+    s << " target ";
+    describeTarget(s);
     if (has_pose_)
     {
       s << " distance " << (xy(w) - pose_.p_map_m.head<2>()).norm() << " m, pose age " << now_s - pose_received_s_

@@ -1,6 +1,7 @@
 #ifndef ARDRONE_AUTOPILOT_WAYPOINT_FOLLOWER_H
 #define ARDRONE_AUTOPILOT_WAYPOINT_FOLLOWER_H
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,8 @@ private:
   void advance(double now_s);
   // Starts the leg from leg_start_ to the target waypoint: the flying state and its deadline.
   void startLeg(double now_s);
+  // Writes "k/N (name) at (x, y, z)" of the target waypoint, in the stream's number format.
+  void describeTarget(std::ostream& s) const;
   bool poseFresh(double now_s) const;
   Eigen::Vector2d legVelocity() const;
   Eigen::Vector2d holdVelocity() const;
