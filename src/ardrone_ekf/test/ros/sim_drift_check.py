@@ -36,6 +36,14 @@ def yaw_of(q):
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
+def add_spread(figures, prefix, errors):
+    """RMS, 95th percentile and maximum of errors (m) as figures <prefix>_{rms,p95,max}_error_xy_m."""
+    errors = sorted(errors)
+    figures[prefix + "_rms_error_xy_m"] = math.sqrt(sum(h * h for h in errors) / len(errors))
+    figures[prefix + "_p95_error_xy_m"] = errors[int(0.95 * (len(errors) - 1))]
+    figures[prefix + "_max_error_xy_m"] = errors[-1]
+
+
 class Flight:
     """Truth and estimate streams, matched by stamp (truth interpolated linearly)."""
 
@@ -238,18 +246,12 @@ class SimDriftCheck(unittest.TestCase):
                     for e in flight.errors:
                         f.write("%.3f %.4f %.4f %.4f %.4f %d %.4f %.4f\n" % e)
             if flight.fix_t:
-                window = [math.hypot(e[1], e[2]) for e in airborne if flight.fix_t[0] <= e[0] <= flight.fix_t[-1]]
-                window.sort()
-                figures["fixes_received"] = len(flight.fix_t)
-                figures["with_fixes_rms_error_xy_m"] = math.sqrt(sum(h * h for h in window) / len(window))
-                figures["with_fixes_p95_error_xy_m"] = window[int(0.95 * (len(window) - 1))]
-                figures["with_fixes_max_error_xy_m"] = window[-1]
                 in_window = [e for e in airborne if flight.fix_t[0] <= e[0] <= flight.fix_t[-1]]
-                oracle = sorted(flight.oracle_errors(in_window, fix_latency_s))
+                figures["fixes_received"] = len(flight.fix_t)
+                add_spread(figures, "with_fixes", [math.hypot(e[1], e[2]) for e in in_window])
+                oracle = flight.oracle_errors(in_window, fix_latency_s)
                 if oracle:
-                    figures["oracle_rms_error_xy_m"] = math.sqrt(sum(h * h for h in oracle) / len(oracle))
-                    figures["oracle_p95_error_xy_m"] = oracle[int(0.95 * (len(oracle) - 1))]
-                    figures["oracle_max_error_xy_m"] = oracle[-1]
+                    add_spread(figures, "oracle", oracle)
                     figures["oracle_samples"] = len(oracle)
         print("EKF on the simulator (%s): %s" % (mode, json.dumps(figures, sort_keys=True)))
         if results:
