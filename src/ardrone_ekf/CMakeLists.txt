@@ -16,6 +16,7 @@ set(EKF_CATKIN_DEPS
   std_msgs
   std_srvs
   tf2
+  tf2_eigen
   tf2_ros
 )
 find_package(catkin REQUIRED COMPONENTS ${EKF_CATKIN_DEPS})

@@ -18,6 +18,7 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
   std_msgs
   std_srvs
+  tf2_eigen
   tf2_ros
   visual_map
   xmlrpcpp
@@ -33,7 +34,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros
   CATKIN_DEPENDS ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
-    roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_ros visual_map xmlrpcpp
+    roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_eigen tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
 

@@ -37,6 +37,7 @@
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>xmlrpcpp</depend>
 

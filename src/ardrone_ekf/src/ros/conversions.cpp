@@ -1,5 +1,7 @@
 #include "ardrone_ekf/ros/conversions.h"
 
+#include <tf2_eigen/tf2_eigen.h>
+
 namespace ardrone_ekf
 {
 namespace
@@ -21,16 +23,6 @@ Eigen::Matrix3d matrix3(const boost::array<double, 9>& a)
 Eigen::Quaterniond fromMsg(const geometry_msgs::Quaternion& q)
 {
   return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
-}
-
-geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q)
-{
-  geometry_msgs::Quaternion m;
-  m.x = q.x();
-  m.y = q.y();
-  m.z = q.z();
-  m.w = q.w();
-  return m;
 }
 
 void fromMsg(const sensor_msgs::Imu& msg, ImuMeasurement* imu, AccelMeasurement* accel)
@@ -104,7 +96,7 @@ nav_msgs::Odometry toOdometry(const FilterState& s, const std::string& frame_id,
   odom.pose.pose.position.x = s.x(kPx);
   odom.pose.pose.position.y = s.x(kPy);
   odom.pose.pose.position.z = s.x(kPz);
-  odom.pose.pose.orientation = toMsg(s.orientation());
+  odom.pose.pose.orientation = tf2::toMsg(s.orientation());
   const int pose_idx[6] = {kPx, kPy, kPz, kRoll, kPitch, kYaw};
   for (int r = 0; r < 6; ++r)
   {
@@ -136,14 +128,10 @@ nav_msgs::Odometry toOdometry(const FilterState& s, const std::string& frame_id,
 geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& T, const ros::Time& stamp,
                                             const std::string& frame_id, const std::string& child_frame_id)
 {
-  geometry_msgs::TransformStamped tf;
+  geometry_msgs::TransformStamped tf = tf2::eigenToTransform(T);
   tf.header.stamp = stamp;
   tf.header.frame_id = frame_id;
   tf.child_frame_id = child_frame_id;
-  tf.transform.translation.x = T.translation().x();
-  tf.transform.translation.y = T.translation().y();
-  tf.transform.translation.z = T.translation().z();
-  tf.transform.rotation = toMsg(Eigen::Quaterniond(T.linear()).normalized());
   return tf;
 }
 

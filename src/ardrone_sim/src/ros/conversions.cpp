@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include <tf2_eigen/tf2_eigen.h>
 #include <boost/make_shared.hpp>
 
 #include "visual_map/camera_model.h"
@@ -15,16 +16,6 @@ namespace
 // Variance reported for a quantity whose noise source is off (never an exact zero, which
 // sensor_msgs reads as "unknown").
 constexpr double kTinyVariance = 1e-9;
-
-geometry_msgs::Quaternion toQuaternionMsg(const Eigen::Quaterniond& q)
-{
-  geometry_msgs::Quaternion m;
-  m.x = q.x();
-  m.y = q.y();
-  m.z = q.z();
-  m.w = q.w();
-  return m;
-}
 
 geometry_msgs::Vector3 toVector3Msg(const Eigen::Vector3d& v)
 {
@@ -139,7 +130,7 @@ sensor_msgs::ImuPtr toImuMsg(const SensorSample& s, const ros::Time& stamp, cons
   auto m = boost::make_shared<sensor_msgs::Imu>();
   m->header.stamp = stamp;
   m->header.frame_id = kBaseFrame;
-  m->orientation = toQuaternionMsg(fromRpy(s.roll_rad, s.pitch_rad, s.yaw_rad));
+  m->orientation = tf2::toMsg(fromRpy(s.roll_rad, s.pitch_rad, s.yaw_rad));
   const bool att = n.on(n.attitude.enabled);
   const double tilt_var = var(att, n.attitude.sigma_rad) + var(att, n.attitude.trim_sigma_rad);
   // Yaw: its drift grows without bound; report what a minute of drift amounts to.
@@ -208,7 +199,7 @@ nav_msgs::OdometryPtr toOdometryMsg(const DroneState& truth, const ros::Time& st
   m->pose.pose.position.x = truth.position_m.x();
   m->pose.pose.position.y = truth.position_m.y();
   m->pose.pose.position.z = truth.position_m.z();
-  m->pose.pose.orientation = toQuaternionMsg(Eigen::Quaterniond(truth.rotation()));
+  m->pose.pose.orientation = tf2::toMsg(Eigen::Quaterniond(truth.rotation()));
   m->twist.twist.linear = toVector3Msg(truth.bodyVelocity());
   m->twist.twist.angular = toVector3Msg(truth.angular_velocity_radps);
   return m;
@@ -217,14 +208,10 @@ nav_msgs::OdometryPtr toOdometryMsg(const DroneState& truth, const ros::Time& st
 geometry_msgs::TransformStamped toTransformMsg(const Eigen::Isometry3d& T, const std::string& parent,
                                                const std::string& child, const ros::Time& stamp)
 {
-  geometry_msgs::TransformStamped m;
+  geometry_msgs::TransformStamped m = tf2::eigenToTransform(T);
   m.header.stamp = stamp;
   m.header.frame_id = parent;
   m.child_frame_id = child;
-  m.transform.translation.x = T.translation().x();
-  m.transform.translation.y = T.translation().y();
-  m.transform.translation.z = T.translation().z();
-  m.transform.rotation = toQuaternionMsg(Eigen::Quaterniond(T.linear()).normalized());
   return m;
 }
 

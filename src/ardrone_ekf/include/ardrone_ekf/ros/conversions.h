@@ -27,7 +27,6 @@ SonarMeasurement fromMsg(const sensor_msgs::Range& msg);
 PoseMeasurement fromMsg(const geometry_msgs::PoseWithCovarianceStamped& msg);
 
 Eigen::Quaterniond fromMsg(const geometry_msgs::Quaternion& q);
-geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q);
 
 // Odometry of base_link in the parent frame (pose and covariance over x y z roll pitch yaw) with the
 // twist in base_link (REP-105: linear = R^T v, angular = gyro with gyro_cov).
