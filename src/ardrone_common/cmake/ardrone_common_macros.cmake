@@ -20,7 +20,7 @@ function(ardrone_add_gtest target)
 endfunction()
 
 # Registers the test <pkg>/core_isolation_<target> (run by `catkin_make run_tests`): it fails if the ROS-free
-# library <target> links a ROS library, or if its sources or the package's public headers (include/<pkg>/, minus
+# library <target> links a ROS library (in its shared-object dependencies or in its CMake link libraries), or if its sources or the package's public headers (include/<pkg>/, minus
 # include/<pkg>/ros/) include a ROS, message or ros/-glue header.
 function(ardrone_check_core target)
   if(NOT CATKIN_ENABLE_TESTING)
@@ -39,6 +39,6 @@ function(ardrone_check_core target)
   set(_xml core_isolation-${target}.xml)
   string(REPLACE ";" " " _files "${_files}")
   catkin_run_tests_target(core_isolation ${target} ${_xml}
-    COMMAND "/usr/bin/python3 ${ARDRONE_CHECK_CORE_SCRIPT} --name ${target} --library $<TARGET_FILE:${target}> --include-dir ${_dir}/include/${PROJECT_NAME} --exclude ${_dir}/include/${PROJECT_NAME}/ros --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/${_xml} ${_files}"
+    COMMAND "/usr/bin/python3 ${ARDRONE_CHECK_CORE_SCRIPT} --name ${target} --library $<TARGET_FILE:${target}> --link-libraries $<JOIN:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,,> --include-dir ${_dir}/include/${PROJECT_NAME} --exclude ${_dir}/include/${PROJECT_NAME}/ros --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/${_xml} ${_files}"
     DEPENDENCIES ${target})
 endfunction()

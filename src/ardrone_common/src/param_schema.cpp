@@ -576,9 +576,9 @@ void ParamSchema::listUnknown(const YAML::Node& node, const std::string& prefix,
     }
     const bool is_parent =
         std::any_of(entries_.begin(), entries_.end(), [&under](const auto& e) { return under(e->info_.key); });
-    if (is_parent && kv.second.IsMap())
+    if (kv.second.IsMap() && kv.second.size() > 0)
     {
-      listUnknown(kv.second, path + separator_, out);
+      listUnknown(kv.second, path + separator_, out);  // an unknown sub-tree is reported leaf by leaf
     }
     else if (!is_parent)
     {

@@ -158,7 +158,7 @@ public:
 
   // Reads a YAML map (null = empty map) into the bound fields. Throws ParamError naming the key for a missing
   // required key, a wrong type, a value out of range, or a nested level that is not a map. Keys present but not
-  // declared are returned as full paths, sorted.
+  // declared are returned as full paths (an unknown sub-map leaf by leaf), sorted.
   std::vector<std::string> read(const YAML::Node& root) const;
   // The same from YAML text; a parse error throws ParamError (key "").
   std::vector<std::string> readText(const std::string& yaml_text) const;

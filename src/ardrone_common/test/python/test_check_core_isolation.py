@@ -31,6 +31,18 @@ def test_library_linking_roscpp_fails():
     assert "libroscpp.so" in out
 
 
+def test_ros_link_libraries_fail_even_when_the_linker_drops_them():
+    code, out = run("--name", "x_core", "--link-libraries",
+                    "yaml-cpp,/usr/lib/x86_64-linux-gnu/libroscpp.so,ardrone_common_core")
+    assert code == 1, out
+    assert "linked with /usr/lib/x86_64-linux-gnu/libroscpp.so" in out
+    assert "yaml-cpp" not in out and "ardrone_common_core" not in out
+    code, out = run("--name", "x_core", "--link-libraries", "ardrone_common_ros")
+    assert code == 1, out
+    code, out = run("--name", "x_core", "--link-libraries", "yaml-cpp,ardrone_common_core,visual_map_core")
+    assert code == 0, out
+
+
 def test_ros_includes_fail_with_file_and_line(tmp_path):
     junit = tmp_path / "result.xml"
     leaky = os.path.join(PKG, "test", "data", "ros_in_core", "leaky_core.cpp")

@@ -165,7 +165,7 @@ TEST(ParamSchema, UnknownKeysAreReturnedSortedWithTheirFullPath)
                                                       "sped: 1\ncontroller: {kq: 1, inner: {ki: 0.1, kd: 2}}\n"
                                                       "diagnostic_period: 1\nframes: {sonar_link: {xyz: [0, 0, 0]}}\n"
                                                       "another: {deep: {key: 1}}\n");
-  EXPECT_EQ(unknown, (std::vector<std::string>{"another", "controller/inner/kd", "controller/kq", "sped"}));
+  EXPECT_EQ(unknown, (std::vector<std::string>{"another/deep/key", "controller/inner/kd", "controller/kq", "sped"}));
 }
 
 TEST(ParamSchema, DotSeparatedNesting)
