@@ -1,11 +1,8 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_ekf)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-
 set(EKF_CATKIN_DEPS
+  ardrone_common
   ardrone_msgs
   diagnostic_msgs
   diagnostic_updater
@@ -21,21 +18,21 @@ set(EKF_CATKIN_DEPS
 )
 find_package(catkin REQUIRED COMPONENTS ${EKF_CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
-find_package(yaml-cpp REQUIRED)
+ardrone_compile_settings()
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${EKF_CATKIN_DEPS}
-  DEPENDS EIGEN3 YAML_CPP
+  DEPENDS EIGEN3
 )
 
+# Include directories per target: the core sees Eigen and ardrone_common_core, never the catkin (ROS) ones.
 include_directories(include)
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
+set(EKF_WARNINGS ${ARDRONE_WARNINGS})
 
-set(EKF_WARNINGS -Wall -Wextra -Werror)
-
-# ROS-free core: parameters, state, measurement models, history (Eigen and yaml-cpp only).
+# ROS-free core: parameters, state, measurement models, history (Eigen and ardrone_common_core only).
 add_library(${PROJECT_NAME}_core
   src/config_yaml.cpp
   src/ekf.cpp
@@ -43,7 +40,7 @@ add_library(${PROJECT_NAME}_core
   src/params.cpp
   src/state.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_core ${ardrone_common_CORE_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${EKF_WARNINGS})
 
 # ROS layer: conversions, parameter reader, the node wrapper.
@@ -52,11 +49,13 @@ add_library(${PROJECT_NAME}_ros
   src/ros/ekf_node.cpp
   src/ros/param_reader.cpp
 )
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${EKF_WARNINGS})
 
 add_executable(${PROJECT_NAME}_node src/nodes/${PROJECT_NAME}_node.cpp)
+target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${EKF_WARNINGS})
 
@@ -91,29 +90,30 @@ install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/ekf.yaml
 
 if(CATKIN_ENABLE_TESTING)
   set(EKF_SYNTHETIC test/common/synthetic.cpp)
-  catkin_add_gtest(test_ekf_models test/unit/ekf_models_test.cpp)
-  target_link_libraries(test_ekf_models ${PROJECT_NAME}_core)
-  target_compile_options(test_ekf_models PRIVATE ${EKF_WARNINGS})
+  catkin_add_gtest(${PROJECT_NAME}_test_models test/unit/ekf_models_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_models ${PROJECT_NAME}_core)
+  target_compile_options(${PROJECT_NAME}_test_models PRIVATE ${EKF_WARNINGS})
 
-  catkin_add_gtest(test_ekf_estimator test/unit/estimator_test.cpp ${EKF_SYNTHETIC})
-  target_link_libraries(test_ekf_estimator ${PROJECT_NAME}_core)
-  target_compile_options(test_ekf_estimator PRIVATE ${EKF_WARNINGS})
+  catkin_add_gtest(${PROJECT_NAME}_test_estimator test/unit/estimator_test.cpp ${EKF_SYNTHETIC})
+  target_link_libraries(${PROJECT_NAME}_test_estimator ${PROJECT_NAME}_core)
+  target_compile_options(${PROJECT_NAME}_test_estimator PRIVATE ${EKF_WARNINGS})
 
-  catkin_add_gtest(test_ekf_trajectory test/unit/trajectory_test.cpp ${EKF_SYNTHETIC})
-  target_link_libraries(test_ekf_trajectory ${PROJECT_NAME}_core)
-  target_compile_options(test_ekf_trajectory PRIVATE ${EKF_WARNINGS})
+  catkin_add_gtest(${PROJECT_NAME}_test_trajectory test/unit/trajectory_test.cpp ${EKF_SYNTHETIC})
+  target_link_libraries(${PROJECT_NAME}_test_trajectory ${PROJECT_NAME}_core)
+  target_compile_options(${PROJECT_NAME}_test_trajectory PRIVATE ${EKF_WARNINGS})
 
   find_package(rostest REQUIRED)
   find_package(rosgraph_msgs REQUIRED)
-  add_rostest_gtest(test_ekf_node_contract test/ros/node_contract.test test/ros/node_contract_test.cpp)
-  target_link_libraries(test_ekf_node_contract ${catkin_LIBRARIES})
-  target_include_directories(test_ekf_node_contract SYSTEM PRIVATE ${rosgraph_msgs_INCLUDE_DIRS})
-  add_dependencies(test_ekf_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
-  target_compile_options(test_ekf_node_contract PRIVATE ${EKF_WARNINGS})
+  add_rostest_gtest(${PROJECT_NAME}_test_node_contract test/ros/node_contract.test test/ros/node_contract_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_node_contract ${catkin_LIBRARIES})
+  target_include_directories(${PROJECT_NAME}_test_node_contract SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${rosgraph_msgs_INCLUDE_DIRS})
+  add_dependencies(${PROJECT_NAME}_test_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${PROJECT_NAME}_test_node_contract PRIVATE ${EKF_WARNINGS})
 
-  add_rostest_gtest(test_ekf_param_reader test/ros/param_reader.test test/ros/param_reader_test.cpp)
-  target_link_libraries(test_ekf_param_reader ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-  target_compile_options(test_ekf_param_reader PRIVATE ${EKF_WARNINGS})
+  add_rostest_gtest(${PROJECT_NAME}_test_param_reader test/ros/param_reader.test test/ros/param_reader_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_param_reader ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_include_directories(${PROJECT_NAME}_test_param_reader SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_options(${PROJECT_NAME}_test_param_reader PRIVATE ${EKF_WARNINGS})
 
   add_rostest(test/ros/timer_publishing.test DEPENDENCIES ${PROJECT_NAME}_node)
 
@@ -127,9 +127,11 @@ if(CATKIN_ENABLE_TESTING)
     message(STATUS "${PROJECT_NAME}: ardrone_sim or ardrone_autopilot not in this build: simulator tests skipped")
   endif()
 
-  catkin_add_gtest(test_ekf_config test/unit/config_test.cpp)
-  target_link_libraries(test_ekf_config ${PROJECT_NAME}_core)
-  target_compile_options(test_ekf_config PRIVATE ${EKF_WARNINGS})
-  target_compile_definitions(test_ekf_config PRIVATE
+  catkin_add_gtest(${PROJECT_NAME}_test_config test/unit/config_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_config ${PROJECT_NAME}_core)
+  target_compile_options(${PROJECT_NAME}_test_config PRIVATE ${EKF_WARNINGS})
+  target_compile_definitions(${PROJECT_NAME}_test_config PRIVATE
     EKF_CONFIG_YAML="${SUITE_ROOT}/config/ekf.yaml")
+
+  ardrone_check_core(${PROJECT_NAME}_core)
 endif()

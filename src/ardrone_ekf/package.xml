@@ -10,10 +10,11 @@
     (map -> odom -> base_link). A ROS-free core (ardrone_ekf_core) and a thin node on standard messages.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>ardrone_common</depend>
   <depend>ardrone_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
@@ -27,7 +28,6 @@
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
-  <depend>yaml-cpp</depend>
 
   <test_depend>ardrone_autopilot</test_depend>
   <test_depend>ardrone_sim</test_depend>

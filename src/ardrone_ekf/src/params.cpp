@@ -1,164 +1,103 @@
 #include "ardrone_ekf/params.h"
 
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
+#include "ardrone_common/param_schema.h"
+#include "ardrone_common/validation.h"
 
 namespace ardrone_ekf
 {
 namespace
 {
-void requireFinite(const char* name, double v)
-{
-  if (!std::isfinite(v))
-  {
-    std::ostringstream ss;
-    ss << name << " must be finite, got " << v;
-    throw std::invalid_argument(ss.str());
-  }
-}
-
-void requirePositive(const char* name, double v)
-{
-  if (!(v > 0.0) || !std::isfinite(v))
-  {
-    std::ostringstream ss;
-    ss << name << " must be > 0 and finite, got " << v;
-    throw std::invalid_argument(ss.str());
-  }
-}
-
-void requireNonNegative(const char* name, double v)
-{
-  if (!(v >= 0.0) || !std::isfinite(v))
-  {
-    std::ostringstream ss;
-    ss << name << " must be >= 0 and finite, got " << v;
-    throw std::invalid_argument(ss.str());
-  }
-}
-
-// Gates may be .inf in YAML (no gate), but must be positive.
-void requireGate(const char* name, double v)
-{
-  if (!(v > 0.0))
-  {
-    std::ostringstream ss;
-    ss << name << " must be > 0 (sigmas; use .inf for no gate), got " << v;
-    throw std::invalid_argument(ss.str());
-  }
-}
-
-void requireFrame(const char* name, const std::string& frame)
-{
-  if (frame.empty() || frame.front() == '/' || frame.find(' ') != std::string::npos)
-  {
-    throw std::invalid_argument(std::string(name) + " must be a tf frame id without leading '/' or spaces, got '" +
-                                frame + "'");
-  }
-}
+constexpr char kContext[] = "ardrone_ekf parameters";
 }  // namespace
+
+void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
+{
+  s.add("initial_pose", p.initial_pose).required().unit("m, m, m, rad").doc("x, y, z, yaw of base_link in map");
+  s.add("initial_sigma_xy_m", p.initial_sigma_xy_m).unit("m").above(0.0);
+  s.add("initial_sigma_z_m", p.initial_sigma_z_m).unit("m").above(0.0);
+  s.add("initial_sigma_velocity_mps", p.initial_sigma_velocity_mps).unit("m/s").above(0.0);
+  s.add("initial_sigma_accel_mps2", p.initial_sigma_accel_mps2).unit("m/s^2").above(0.0);
+  s.add("initial_sigma_tilt_rad", p.initial_sigma_tilt_rad).unit("rad").above(0.0);
+  s.add("initial_sigma_yaw_rad", p.initial_sigma_yaw_rad).unit("rad").above(0.0);
+  s.add("initial_sigma_surface_m", p.initial_sigma_surface_m).unit("m").above(0.0);
+  s.add("jerk_noise_xy_mps3", p.jerk_noise_xy_mps3).unit("m/s^3/sqrt(Hz)").above(0.0).doc("eq. 3 process noise");
+  s.add("jerk_noise_z_mps3", p.jerk_noise_z_mps3).unit("m/s^3/sqrt(Hz)").above(0.0);
+  s.add("gyro_noise_radps", p.gyro_noise_radps).unit("rad/s/sqrt(Hz)").above(0.0);
+  s.add("yaw_offset_drift_radps", p.yaw_offset_drift_radps).unit("rad/sqrt(s)").min(0.0);
+  s.add("surface_drift_mps", p.surface_drift_mps).unit("m/sqrt(s)").min(0.0);
+  s.add("velocity_sigma_mps", p.velocity_sigma_mps).unit("m/s").above(0.0);
+  s.add("velocity_xy_correlation_s", p.velocity_xy_correlation_s).unit("s").min(0.0).doc("0 = white");
+  s.add("tilt_sigma_rad", p.tilt_sigma_rad).unit("rad").above(0.0);
+  s.add("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad).unit("rad").above(0.0);
+  s.add("accel_sigma_mps2", p.accel_sigma_mps2).unit("m/s^2").above(0.0);
+  s.add("sonar_sigma_m", p.sonar_sigma_m).unit("m").above(0.0);
+  s.add("pose_sigma_xy_m", p.pose_sigma_xy_m).unit("m").above(0.0);
+  s.add("pose_sigma_yaw_rad", p.pose_sigma_yaw_rad).unit("rad").above(0.0);
+  s.add("unused_variance", p.unused_variance).above(0.0).doc("a variance at or above it is 'not measured'");
+  s.add("fuse_tilt", p.fuse_tilt);
+  s.add("fuse_imu_yaw", p.fuse_imu_yaw);
+  s.add("fuse_accel", p.fuse_accel);
+  s.add("fuse_velocity_z", p.fuse_velocity_z);
+  s.add("fuse_pose", p.fuse_pose).doc("false = dead reckoning only");
+  s.add("velocity_frame", p.velocity_frame).oneOf({"heading", "body"});
+  for (const auto& gate :
+       {std::make_pair("gate_velocity_sigma", &p.gate_velocity_sigma),
+        std::make_pair("gate_attitude_sigma", &p.gate_attitude_sigma),
+        std::make_pair("gate_accel_sigma", &p.gate_accel_sigma),
+        std::make_pair("gate_sonar_sigma", &p.gate_sonar_sigma), std::make_pair("gate_pose_sigma", &p.gate_pose_sigma)})
+  {
+    s.add(gate.first, *gate.second).unit("sigma").above(0.0).allowInfinite().doc(".inf = no gate");
+  }
+  s.add("gate_recovery_s", p.gate_recovery_s).unit("s").above(0.0);
+  s.add("pose_recovery_fixes", p.pose_recovery_fixes).range(0.0, 20.0).doc("a whole number; 0 = never");
+  s.add("pose_recovery_spread_m", p.pose_recovery_spread_m).unit("m").above(0.0);
+  s.add("pose_recovery_spread_yaw_rad", p.pose_recovery_spread_yaw_rad).unit("rad").above(0.0);
+  s.add("sonar_step_min_m", p.sonar_step_min_m).unit("m").above(0.0);
+  s.add("sonar_floor_snap", p.sonar_floor_snap);
+  s.add("sonar_mount_xyz_m", p.sonar_mount_xyz_m).unit("m");
+  s.add("sonar_mount_xyzw", p.sonar_mount_xyzw).doc("unit quaternion x y z w");
+  s.add("sonar_max_tilt_rad", p.sonar_max_tilt_rad).unit("rad").above(0.0).below(1.5);
+  s.add("history_length_s", p.history_length_s).unit("s").above(0.0).max(60.0).doc("memory grows with it");
+  s.add("reset_on_time_jump", p.reset_on_time_jump);
+  s.add("max_gap_s", p.max_gap_s).unit("s").above(0.0);
+  s.add("gravity_mps2", p.gravity_mps2).unit("m/s^2").above(0.0);
+}
+
+void declareParams(ardrone_common::ParamSchema& s, NodeParams& p)
+{
+  s.add("map_frame", p.map_frame);
+  s.add("odom_frame", p.odom_frame);
+  s.add("base_frame", p.base_frame);
+  s.add("publish_rate_hz", p.publish_rate_hz).unit("Hz").range(0.0, 1000.0).doc("0 = at the velocity rate");
+  s.add("publish_tf", p.publish_tf);
+  s.add("localization", p.localization).doc("false = no /localizer/pose subscription");
+  s.add("sensor_timeout_s", p.sensor_timeout_s).unit("s").above(0.0);
+  s.add("pose_timeout_s", p.pose_timeout_s).unit("s").above(0.0);
+  s.add("sonar_tf_wait_s", p.sonar_tf_wait_s).unit("s").min(0.0);
+}
 
 void EkfParams::validate() const
 {
-  for (double v : initial_pose)
-  {
-    requireFinite("initial_pose", v);
-  }
-  requirePositive("initial_sigma_xy_m", initial_sigma_xy_m);
-  requirePositive("initial_sigma_z_m", initial_sigma_z_m);
-  requirePositive("initial_sigma_velocity_mps", initial_sigma_velocity_mps);
-  requirePositive("initial_sigma_accel_mps2", initial_sigma_accel_mps2);
-  requirePositive("initial_sigma_tilt_rad", initial_sigma_tilt_rad);
-  requirePositive("initial_sigma_yaw_rad", initial_sigma_yaw_rad);
-  requirePositive("initial_sigma_surface_m", initial_sigma_surface_m);
-  requirePositive("jerk_noise_xy_mps3", jerk_noise_xy_mps3);
-  requirePositive("jerk_noise_z_mps3", jerk_noise_z_mps3);
-  requirePositive("gyro_noise_radps", gyro_noise_radps);
-  requireNonNegative("yaw_offset_drift_radps", yaw_offset_drift_radps);
-  requireNonNegative("surface_drift_mps", surface_drift_mps);
-  requirePositive("velocity_sigma_mps", velocity_sigma_mps);
-  requireNonNegative("velocity_xy_correlation_s", velocity_xy_correlation_s);
-  requirePositive("tilt_sigma_rad", tilt_sigma_rad);
-  requirePositive("imu_yaw_sigma_rad", imu_yaw_sigma_rad);
-  requirePositive("accel_sigma_mps2", accel_sigma_mps2);
-  requirePositive("sonar_sigma_m", sonar_sigma_m);
-  requirePositive("pose_sigma_xy_m", pose_sigma_xy_m);
-  requirePositive("pose_sigma_yaw_rad", pose_sigma_yaw_rad);
-  requirePositive("unused_variance", unused_variance);
-  if (velocity_frame != "heading" && velocity_frame != "body")
-  {
-    throw std::invalid_argument("velocity_frame must be 'heading' or 'body', got '" + velocity_frame + "'");
-  }
-  requireGate("gate_velocity_sigma", gate_velocity_sigma);
-  requireGate("gate_attitude_sigma", gate_attitude_sigma);
-  requireGate("gate_accel_sigma", gate_accel_sigma);
-  requireGate("gate_sonar_sigma", gate_sonar_sigma);
-  requireGate("gate_pose_sigma", gate_pose_sigma);
-  requirePositive("gate_recovery_s", gate_recovery_s);
-  if (!(pose_recovery_fixes >= 0.0 && pose_recovery_fixes <= 20.0) ||
-      pose_recovery_fixes != std::floor(pose_recovery_fixes))
-  {
-    std::ostringstream ss;
-    ss << "pose_recovery_fixes must be a whole number from 0 (never) to 20, got " << pose_recovery_fixes;
-    throw std::invalid_argument(ss.str());
-  }
-  requirePositive("pose_recovery_spread_m", pose_recovery_spread_m);
-  requirePositive("pose_recovery_spread_yaw_rad", pose_recovery_spread_yaw_rad);
-  requirePositive("sonar_step_min_m", sonar_step_min_m);
-  for (double v : sonar_mount_xyz_m)
-  {
-    requireFinite("sonar_mount_xyz_m", v);
-  }
-  double norm_sq = 0.0;
-  for (double v : sonar_mount_xyzw)
-  {
-    requireFinite("sonar_mount_xyzw", v);
-    norm_sq += v * v;
-  }
-  if (std::abs(std::sqrt(norm_sq) - 1.0) > 1e-3)
-  {
-    std::ostringstream ss;
-    ss << "sonar_mount_xyzw must be a unit quaternion, its norm is " << std::sqrt(norm_sq);
-    throw std::invalid_argument(ss.str());
-  }
-  if (!(sonar_max_tilt_rad > 0.0 && sonar_max_tilt_rad < 1.5))
-  {
-    std::ostringstream ss;
-    ss << "sonar_max_tilt_rad must be in (0, 1.5) rad, got " << sonar_max_tilt_rad;
-    throw std::invalid_argument(ss.str());
-  }
-  requirePositive("history_length_s", history_length_s);
-  if (history_length_s > 60.0)
-  {
-    std::ostringstream ss;
-    ss << "history_length_s must be <= 60 s (memory grows with it), got " << history_length_s;
-    throw std::invalid_argument(ss.str());
-  }
-  requirePositive("max_gap_s", max_gap_s);
-  requirePositive("gravity_mps2", gravity_mps2);
+  EkfParams copy = *this;
+  ardrone_common::ParamSchema schema(kContext);
+  declareParams(schema, copy);
+  schema.check();
+  ardrone_common::requireWhole("pose_recovery_fixes", pose_recovery_fixes, 0.0, 20.0);
+  ardrone_common::requireUnitQuaternion("sonar_mount_xyzw", sonar_mount_xyzw);
 }
 
 void NodeParams::validate() const
 {
-  requireFrame("map_frame", map_frame);
-  requireFrame("odom_frame", odom_frame);
-  requireFrame("base_frame", base_frame);
-  if (map_frame == odom_frame || odom_frame == base_frame || map_frame == base_frame)
-  {
-    throw std::invalid_argument("map_frame, odom_frame and base_frame must differ, got '" + map_frame + "', '" +
-                                odom_frame + "', '" + base_frame + "'");
-  }
-  requireNonNegative("publish_rate_hz", publish_rate_hz);
-  if (publish_rate_hz > 1000.0)
-  {
-    std::ostringstream ss;
-    ss << "publish_rate_hz must be <= 1000 Hz (0 = at the velocity rate), got " << publish_rate_hz;
-    throw std::invalid_argument(ss.str());
-  }
-  requirePositive("sensor_timeout_s", sensor_timeout_s);
-  requirePositive("pose_timeout_s", pose_timeout_s);
-  requireNonNegative("sonar_tf_wait_s", sonar_tf_wait_s);
+  NodeParams copy = *this;
+  ardrone_common::ParamSchema schema(kContext);
+  declareParams(schema, copy);
+  schema.check();
+  ardrone_common::requireFrameId("map_frame", map_frame);
+  ardrone_common::requireFrameId("odom_frame", odom_frame);
+  ardrone_common::requireFrameId("base_frame", base_frame);
+  ardrone_common::require(map_frame != odom_frame && odom_frame != base_frame && map_frame != base_frame,
+                          "map_frame, odom_frame and base_frame must differ, got '" + map_frame + "', '" + odom_frame +
+                              "', '" + base_frame + "'");
 }
 
 }  // namespace ardrone_ekf

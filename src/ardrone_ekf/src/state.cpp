@@ -6,20 +6,6 @@
 
 namespace ardrone_ekf
 {
-double wrapAngle(double a_rad)
-{
-  if (!std::isfinite(a_rad))
-  {
-    return a_rad;
-  }
-  double w = std::remainder(a_rad, 2.0 * M_PI);  // [-pi, pi]
-  if (w <= -M_PI)
-  {
-    w += 2.0 * M_PI;
-  }
-  return w;
-}
-
 Eigen::Matrix3d rotationFromRpy(double roll_rad, double pitch_rad, double yaw_rad)
 {
   const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);

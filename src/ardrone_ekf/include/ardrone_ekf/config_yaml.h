@@ -15,9 +15,13 @@ struct EkfConfig
   NodeParams node;
 };
 
+// Declares every key of config/ekf.yaml (the filter's and the node's) into `schema`, bound to `config`.
+void declareConfig(ardrone_common::ParamSchema& schema, EkfConfig& config);
+
 // Parses a YAML mapping into an EkfConfig, starting from the in-class defaults. Throws
-// std::invalid_argument on a parse error, a mistyped key (naming it) or a missing required key; keys
-// that are not parameters are appended to unknown_keys (if given). Does not call validate().
+// std::invalid_argument (ardrone_common::ParamError) on a parse error, a mistyped or out-of-range key (naming it)
+// or a missing required key; keys that are not parameters are appended to unknown_keys (if given). The rules
+// that involve several fields are validate()'s.
 EkfConfig parseConfigYaml(const std::string& yaml_text, std::vector<std::string>* unknown_keys);
 
 // Same, from a file; throws std::invalid_argument if the file cannot be read.

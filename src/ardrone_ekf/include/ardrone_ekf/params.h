@@ -4,10 +4,15 @@
 #include <array>
 #include <string>
 
+namespace ardrone_common
+{
+class ParamSchema;
+}
+
 namespace ardrone_ekf
 {
 // Parameters of the filter core (state of eq. 2, prediction of eq. 3, measurement models, gates,
-// history). Every field is also a key of config/ekf.yaml with the same name; forEachParam() lists them.
+// history). Every field is also a key of config/ekf.yaml with the same name; declareParams() lists them.
 // Noise "densities" are the square roots of white-noise power spectral densities.
 struct EkfParams
 {
@@ -127,77 +132,10 @@ struct NodeParams
   void validate() const;
 };
 
-// Calls visitor(key, field) for every field, with the YAML / ROS parameter key as the name.
-template <class Visitor>
-void forEachParam(EkfParams& p, Visitor&& v)
-{
-  v("initial_pose", p.initial_pose);
-  v("initial_sigma_xy_m", p.initial_sigma_xy_m);
-  v("initial_sigma_z_m", p.initial_sigma_z_m);
-  v("initial_sigma_velocity_mps", p.initial_sigma_velocity_mps);
-  v("initial_sigma_accel_mps2", p.initial_sigma_accel_mps2);
-  v("initial_sigma_tilt_rad", p.initial_sigma_tilt_rad);
-  v("initial_sigma_yaw_rad", p.initial_sigma_yaw_rad);
-  v("initial_sigma_surface_m", p.initial_sigma_surface_m);
-  v("jerk_noise_xy_mps3", p.jerk_noise_xy_mps3);
-  v("jerk_noise_z_mps3", p.jerk_noise_z_mps3);
-  v("gyro_noise_radps", p.gyro_noise_radps);
-  v("yaw_offset_drift_radps", p.yaw_offset_drift_radps);
-  v("surface_drift_mps", p.surface_drift_mps);
-  v("velocity_sigma_mps", p.velocity_sigma_mps);
-  v("velocity_xy_correlation_s", p.velocity_xy_correlation_s);
-  v("tilt_sigma_rad", p.tilt_sigma_rad);
-  v("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad);
-  v("accel_sigma_mps2", p.accel_sigma_mps2);
-  v("sonar_sigma_m", p.sonar_sigma_m);
-  v("pose_sigma_xy_m", p.pose_sigma_xy_m);
-  v("pose_sigma_yaw_rad", p.pose_sigma_yaw_rad);
-  v("unused_variance", p.unused_variance);
-  v("fuse_tilt", p.fuse_tilt);
-  v("fuse_imu_yaw", p.fuse_imu_yaw);
-  v("fuse_accel", p.fuse_accel);
-  v("fuse_velocity_z", p.fuse_velocity_z);
-  v("fuse_pose", p.fuse_pose);
-  v("velocity_frame", p.velocity_frame);
-  v("gate_velocity_sigma", p.gate_velocity_sigma);
-  v("gate_attitude_sigma", p.gate_attitude_sigma);
-  v("gate_accel_sigma", p.gate_accel_sigma);
-  v("gate_sonar_sigma", p.gate_sonar_sigma);
-  v("gate_pose_sigma", p.gate_pose_sigma);
-  v("gate_recovery_s", p.gate_recovery_s);
-  v("pose_recovery_fixes", p.pose_recovery_fixes);
-  v("pose_recovery_spread_m", p.pose_recovery_spread_m);
-  v("pose_recovery_spread_yaw_rad", p.pose_recovery_spread_yaw_rad);
-  v("sonar_step_min_m", p.sonar_step_min_m);
-  v("sonar_floor_snap", p.sonar_floor_snap);
-  v("sonar_mount_xyz_m", p.sonar_mount_xyz_m);
-  v("sonar_mount_xyzw", p.sonar_mount_xyzw);
-  v("sonar_max_tilt_rad", p.sonar_max_tilt_rad);
-  v("history_length_s", p.history_length_s);
-  v("reset_on_time_jump", p.reset_on_time_jump);
-  v("max_gap_s", p.max_gap_s);
-  v("gravity_mps2", p.gravity_mps2);
-}
-
-template <class Visitor>
-void forEachParam(NodeParams& p, Visitor&& v)
-{
-  v("map_frame", p.map_frame);
-  v("odom_frame", p.odom_frame);
-  v("base_frame", p.base_frame);
-  v("publish_rate_hz", p.publish_rate_hz);
-  v("publish_tf", p.publish_tf);
-  v("localization", p.localization);
-  v("sensor_timeout_s", p.sensor_timeout_s);
-  v("pose_timeout_s", p.pose_timeout_s);
-  v("sonar_tf_wait_s", p.sonar_tf_wait_s);
-}
-
-// Keys that must be present in a configuration (no safe default).
-inline bool isRequiredKey(const std::string& key)
-{
-  return key == "initial_pose";
-}
+// Declares every field of p as a key of config/ekf.yaml (the same name), with its unit, range and meaning; the
+// in-class values are the defaults. validate() checks these ranges and the rules that involve several fields.
+void declareParams(ardrone_common::ParamSchema& schema, EkfParams& p);
+void declareParams(ardrone_common::ParamSchema& schema, NodeParams& p);
 
 }  // namespace ardrone_ekf
 

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ardrone_common/angles.h"
+
 namespace ardrone_ekf
 {
 // The state of eq. 2, x = [p v a q], all in map (REP-103, z up), plus two states this suite adds:
@@ -71,7 +73,7 @@ struct FilterState
 };
 
 // Wraps an angle to (-pi, pi].
-double wrapAngle(double a_rad);
+using ardrone_common::wrapAngle;
 
 // Rotation of base_link in map from Z-Y-X Euler angles: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d rotationFromRpy(double roll_rad, double pitch_rad, double yaw_rad);

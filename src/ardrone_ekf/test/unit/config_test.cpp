@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ardrone_common/param_schema.h"
 #include "ardrone_ekf/config_yaml.h"
 
 namespace ardrone_ekf
@@ -32,11 +33,10 @@ TEST(Config, ShippedYamlLoadsHasNoUnknownKeysAndValidates)
 TEST(Config, EveryParameterIsInTheShippedYaml)
 {
   // Each key must be documented in the shipped file.
-  std::vector<std::string> keys;
   EkfConfig c;
-  const auto collect = [&keys](const char* key, auto&) { keys.emplace_back(key); };
-  forEachParam(c.ekf, collect);
-  forEachParam(c.node, collect);
+  ardrone_common::ParamSchema schema("test");
+  declareConfig(schema, c);
+  const std::vector<std::string> keys = schema.keys();
   // Every key but initial_pose is optional.
   std::vector<std::string> unknown;
   EXPECT_NO_THROW(parseConfigYaml("initial_pose: [0, 0, 0, 0]\n", &unknown));
