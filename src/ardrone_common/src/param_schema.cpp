@@ -212,9 +212,9 @@ ParamSchema::Entry& ParamSchema::Entry::doc(const std::string& d)
   return *this;
 }
 
-ParamSchema::Entry& ParamSchema::Entry::required()
+ParamSchema::Entry& ParamSchema::Entry::required(bool yes)
 {
-  info_.required = true;
+  info_.required = yes;
   return *this;
 }
 

@@ -97,7 +97,7 @@ public:
   public:
     Entry& unit(const std::string& u);
     Entry& doc(const std::string& d);
-    Entry& required();
+    Entry& required(bool yes = true);    // required(false): optional after all (a caller's choice)
     Entry& min(double lo);               // value >= lo
     Entry& above(double lo);             // value > lo
     Entry& max(double hi);               // value <= hi
