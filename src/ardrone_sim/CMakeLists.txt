@@ -1,11 +1,8 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_sim)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-
 find_package(catkin REQUIRED COMPONENTS
+  ardrone_common
   ardrone_driver
   ardrone_msgs
   diagnostic_msgs
@@ -33,16 +30,23 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros
-  CATKIN_DEPENDS ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
+  CATKIN_DEPENDS ardrone_common ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
     roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_eigen tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
 
-set(ARDRONE_SIM_WARNINGS -Wall -Wextra -Werror)
+ardrone_compile_settings()
+set(ARDRONE_SIM_WARNINGS ${ARDRONE_WARNINGS})
 set(ARDRONE_SIM_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../config)
+# The shipped floors are generated here (the devel space), not into the source tree; the world loader looks for
+# a relative floor image next to the world YAML, then here, then in the install space.
+set(ARDRONE_SIM_FLOOR_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/worlds)
+set(ARDRONE_SIM_INSTALLED_FLOOR_DIR ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/worlds)
 
+# Include directories: the directory-wide ones are ROS-free (the core's); the ROS targets add the catkin ones.
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+#catkin_lint: ignore duplicate_include_path
+include_directories(SYSTEM ${visual_map_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core: motion model, sensor model, renderer, worlds (Eigen, OpenCV, yaml-cpp and
 # visual_map_core only).
@@ -61,8 +65,11 @@ add_library(${PROJECT_NAME}_core
   src/world.cpp
   src/yaml_reader.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES}
+  yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_compile_definitions(${PROJECT_NAME}_core PRIVATE
+  ARDRONE_SIM_FLOOR_DIRS="${ARDRONE_SIM_FLOOR_DIR}:${ARDRONE_SIM_INSTALLED_FLOOR_DIR}")
 
 # ROS layer: conversions, the parameter reader, the node's wrapper class.
 add_library(${PROJECT_NAME}_ros
@@ -73,10 +80,12 @@ add_library(${PROJECT_NAME}_ros
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 add_executable(${PROJECT_NAME}_node src/nodes/ardrone_sim_node.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 # The AR.Drone 2.0 protocol emulator (ROS-free): the simulator behind the drone's sockets, built on
 # ardrone_driver's protocol core (AT parser, navdata encoder, PaVE) and libavcodec's libx264. Only
@@ -97,32 +106,40 @@ add_library(${PROJECT_NAME}_emulator
 target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_driver_LIBRARIES} PkgConfig::LIBAV
   Threads::Threads)
 target_compile_options(${PROJECT_NAME}_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(${PROJECT_NAME}_emulator SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 # Its ROS node: ground truth, diagnostics and the link switch around the emulator.
 add_library(${PROJECT_NAME}_emulator_ros src/ros/emulator_node.cpp)
 add_dependencies(${PROJECT_NAME}_emulator_ros ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_emulator_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_emulator_ros PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(${PROJECT_NAME}_emulator_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 add_executable(ardrone_emulator_node src/nodes/ardrone_emulator_node.cpp)
 target_link_libraries(ardrone_emulator_node ${PROJECT_NAME}_emulator_ros)
 target_compile_options(ardrone_emulator_node PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(ardrone_emulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
-# Floor textures of the shipped worlds, generated deterministically next to their YAML
-# (config/worlds/<world>_floor.png, ignored by git).
-set(ARDRONE_SIM_WORLDS gym concrete)
+# Floor textures of the shipped worlds, generated deterministically into the devel space
+# (devel/share/ardrone_sim/worlds/<world>_floor.png), installed beside the package's share.
+set(ARDRONE_SIM_WORLDS concrete gym)
 set(ARDRONE_SIM_FLOOR_IMAGES)
 foreach(world ${ARDRONE_SIM_WORLDS})
-  set(image ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}_floor.png)
+  set(image ${ARDRONE_SIM_FLOOR_DIR}/${world}_floor.png)
   add_custom_command(OUTPUT ${image}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARDRONE_SIM_FLOOR_DIR}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_floor.py
-      ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}.yaml
+      ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}.yaml --out ${image}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_floor.py ${ARDRONE_SIM_CONFIG_DIR}/worlds/${world}.yaml
     COMMENT "Generating the ${world} floor texture"
     VERBATIM)
   list(APPEND ARDRONE_SIM_FLOOR_IMAGES ${image})
 endforeach()
 add_custom_target(${PROJECT_NAME}_worlds ALL DEPENDS ${ARDRONE_SIM_FLOOR_IMAGES})
+#catkin_lint: ignore_once external_file unsorted_list
+install(FILES ${ARDRONE_SIM_FLOOR_IMAGES}
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/worlds
+)
 
 # Benchmark: scripts/bench runs it as bench_sim_speed --out DIR.
 add_executable(bench_sim_speed bench/bench_sim_speed.cpp)
@@ -135,6 +152,7 @@ add_dependencies(bench_sim_speed ${PROJECT_NAME}_worlds)
 add_executable(bench_emulator bench/bench_emulator.cpp)
 target_link_libraries(bench_emulator ${PROJECT_NAME}_emulator)
 target_compile_options(bench_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
+target_include_directories(bench_emulator SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_compile_definitions(bench_emulator PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
 add_dependencies(bench_emulator ${PROJECT_NAME}_worlds)
 
@@ -161,24 +179,25 @@ if(CATKIN_ENABLE_TESTING)
     ARDRONE_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
   foreach(unit command motion_model renderer sensor_model sim_config simulator world worlds)
-    catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
-    target_link_libraries(test_${unit} ${PROJECT_NAME}_core)
-    target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
-    target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS})
+    ardrone_add_gtest(${PROJECT_NAME}_test_${unit} test/unit/${unit}_test.cpp)
+    target_link_libraries(${PROJECT_NAME}_test_${unit} ${PROJECT_NAME}_core)
+    target_compile_definitions(${PROJECT_NAME}_test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS})
   endforeach()
-  add_dependencies(test_worlds ${PROJECT_NAME}_worlds)
-  add_dependencies(test_sim_config ${PROJECT_NAME}_worlds)
+  add_dependencies(${PROJECT_NAME}_test_worlds ${PROJECT_NAME}_worlds)
+  add_dependencies(${PROJECT_NAME}_test_sim_config ${PROJECT_NAME}_worlds)
   foreach(unit emulator_config firmware video_stream emulator)
-    catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
-    target_link_libraries(test_${unit} ${PROJECT_NAME}_emulator)
-    target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
-    target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS}
+    ardrone_add_gtest(${PROJECT_NAME}_test_${unit} test/unit/${unit}_test.cpp)
+    target_link_libraries(${PROJECT_NAME}_test_${unit} ${PROJECT_NAME}_emulator)
+    target_include_directories(${PROJECT_NAME}_test_${unit} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_compile_definitions(${PROJECT_NAME}_test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS}
       ARDRONE_SIM_PACKAGE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   endforeach()
-  add_dependencies(test_emulator_config ${PROJECT_NAME}_worlds)
-  catkin_add_gtest(test_conversions test/unit/conversions_test.cpp test/unit/test_main.cpp)
-  target_link_libraries(test_conversions ${PROJECT_NAME}_ros)
-  target_compile_options(test_conversions PRIVATE ${ARDRONE_SIM_WARNINGS})
+  add_dependencies(${PROJECT_NAME}_test_emulator_config ${PROJECT_NAME}_worlds)
+  ardrone_add_gtest(${PROJECT_NAME}_test_conversions test/unit/conversions_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros)
+  target_include_directories(${PROJECT_NAME}_test_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+
+  ardrone_check_core(${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   add_rostest(test/ros/sim_contract.test DEPENDENCIES ${PROJECT_NAME}_node)

@@ -13,7 +13,7 @@
     protocol (AT commands, navdata, PaVE + H.264 video, control port) for the real driver.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>pkg-config</buildtool_depend>
@@ -24,6 +24,7 @@
   <depend>yaml-cpp</depend>
   <depend>visual_map</depend>
 
+  <depend>ardrone_common</depend>
   <depend>ardrone_driver</depend>
   <depend>ardrone_msgs</depend>
   <depend>diagnostic_msgs</depend>

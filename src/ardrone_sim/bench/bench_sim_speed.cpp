@@ -2,21 +2,20 @@
 // bottom camera rendering at 60 fps (AR.Drone 1 176x144 and AR.Drone 2 320x240, all noise on,
 // flying over the gym floor), the render time per frame (floor + boxes) and the whole camera
 // pipeline per frame (render + blur + white balance + noise), and the model + sensor step alone.
-// Prints a table and writes DIR/sim_speed.json.
+// Prints a table and writes DIR/sim_speed.json (ardrone_common's bench report).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <deque>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#include "ardrone_common/bench_report.h"
 
 #include "ardrone_sim/simulator.h"
 
@@ -133,29 +132,17 @@ std::pair<double, double> frameCost(int drone_model, const std::shared_ptr<const
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  std::string world_file = ARDRONE_SIM_CONFIG_DIR "/worlds/gym.yaml";
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args("Speed of the simulation core on one thread over a world (default: the gym).");
+  args.option("world", ARDRONE_SIM_CONFIG_DIR "/worlds/gym.yaml", "world YAML");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else if (std::strcmp(argv[i], "--world") == 0 && i + 1 < argc)
-    {
-      world_file = argv[++i];
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--world WORLD.yaml]\n", argv[0]);
-      return 2;
-    }
+    return 2;
   }
   cv::setNumThreads(1);
   std::shared_ptr<const ardrone_sim::World> world;
   try
   {
-    world = std::make_shared<ardrone_sim::World>(ardrone_sim::loadWorld(world_file));
+    world = std::make_shared<ardrone_sim::World>(ardrone_sim::loadWorld(args.get("world")));
   }
   catch (const std::exception& e)
   {
@@ -163,7 +150,13 @@ int main(int argc, char** argv)
     return 1;
   }
 
-  std::vector<std::pair<std::string, double>> figures;
+  ardrone_common::BenchReport report(
+      "sim_speed",
+      "ardrone_sim core on one thread over the gym world, all noise on: sim seconds per wall second and per CPU "
+      "second of the thread (*_cpu: the cost on one core, independent of the load) with the bottom camera at 60 fps "
+      "(goal >= 20), frames delivered per sim second (60 minus drops), CPU time per frame of the render (floor warp "
+      "+ boxes) and of the whole camera pipeline (render, blur, white balance, noise), and of the 200 Hz model + "
+      "sensor step without camera");
   for (int model : {1, 2})
   {
     SimParams p;
@@ -172,44 +165,17 @@ int main(int argc, char** argv)
     const Run run = fly(p, world, 30.0);
     const std::pair<double, double> cost = frameCost(model, world);
     const std::string size = model == 1 ? "176x144" : "320x240";
-    figures.emplace_back("realtime_factor_60fps_" + size, run.realtime_factor);
-    figures.emplace_back("realtime_factor_cpu_60fps_" + size, run.realtime_factor_cpu);
-    figures.emplace_back("frames_per_sim_s_" + size, run.frames / 30.0);
-    figures.emplace_back("render_ms_" + size, cost.first);
-    figures.emplace_back("camera_pipeline_ms_" + size, cost.second);
+    report.add("realtime_factor_60fps_" + size, run.realtime_factor, "x real time");
+    report.add("realtime_factor_cpu_60fps_" + size, run.realtime_factor_cpu, "x real time");
+    report.add("frames_per_sim_s_" + size, run.frames / 30.0, "frames/s");
+    report.add("render_ms_" + size, cost.first, "ms");
+    report.add("camera_pipeline_ms_" + size, cost.second, "ms");
   }
   SimParams no_camera;
   no_camera.bottom_camera.fps = 0.1;
   const Run model_only = fly(no_camera, world, 60.0);
-  figures.emplace_back("realtime_factor_cpu_model_and_sensors", model_only.realtime_factor_cpu);
-  figures.emplace_back("step_us_model_and_sensors", 1e6 * 0.005 / model_only.realtime_factor_cpu);
-
-  std::printf("%-40s %12s\n", "figure", "value");
-  for (const auto& f : figures)
-  {
-    std::printf("%-40s %12.3f\n", f.first.c_str(), f.second);
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  const std::string path = out_dir + "/sim_speed.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_sim_speed: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json
-      << "{\n  \"description\": \"ardrone_sim core on one thread over the gym world, all noise on: sim seconds per "
-         "wall second and per CPU second of the thread (*_cpu: the cost on one core, independent of the load) with the "
-         "bottom camera at 60 fps (goal >= 20), frames delivered per sim second (60 minus drops), CPU time per frame "
-         "of the render (floor warp + boxes) and of the whole camera pipeline (render, blur, white balance, noise), "
-         "and of the 200 Hz model + sensor step without camera\",\n";
-  json << "  \"units\": \"x real time for realtime_factor_*, frames per sim s, ms per frame for *_ms, us per step\"";
-  for (const auto& f : figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("wrote %s\n", path.c_str());
-  return 0;
+  report.add("realtime_factor_cpu_model_and_sensors", model_only.realtime_factor_cpu, "x real time");
+  report.add("step_us_model_and_sensors", 1e6 * 0.005 / model_only.realtime_factor_cpu, "us");
+  report.note("world", args.get("world"));
+  return ardrone_common::finishBench(report, args);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ardrone_common/angles.h"
 #include "validation.h"
 #include "visual_map/camera_model.h"
 
@@ -13,16 +14,6 @@ namespace
 constexpr double kRadToDeg = 180.0 / M_PI;
 // Tilt above which tan() is not used any more (the firmware never tilts that far).
 constexpr double kMaxTiltRad = 1.2;
-
-double wrapAngle(double a)
-{
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a < 0.0)
-  {
-    a += 2.0 * M_PI;
-  }
-  return a - M_PI;
-}
 
 Eigen::Matrix2d yawRotation(double yaw)
 {
@@ -169,7 +160,7 @@ MotionModel::MotionModel(const MotionParams& params, double x_m, double y_m, dou
     throw std::invalid_argument("MotionModel: the initial pose must be finite");
   }
   state_.position_m = Eigen::Vector3d(x_m, y_m, surface_z_m + params_.landedHeight());
-  state_.yaw_rad = wrapAngle(yaw_rad);
+  state_.yaw_rad = ardrone_common::wrapAngle(yaw_rad);
   state_.ground_height_m = surface_z_m;
   state_.battery_percent = params_.battery_initial_percent;
   state_.battery_low = state_.battery_percent <= params_.battery_low_percent;
@@ -346,7 +337,8 @@ void MotionModel::step(double dt_s, const PilotCommand& command, const Eigen::Ve
     // Yaw: I_zz dr/dt = D_r (r_target - r), integrated exactly (tau_r is ~1 ms).
     const double r0 = s.yaw_rate_radps;
     s.yaw_rate_radps = yaw_rate_target + (r0 - yaw_rate_target) * decay_r;
-    s.yaw_rad = wrapAngle(s.yaw_rad + yaw_rate_target * dt_s + (r0 - yaw_rate_target) * tau_r * (1.0 - decay_r));
+    s.yaw_rad = ardrone_common::wrapAngle(s.yaw_rad + yaw_rate_target * dt_s +
+                                          (r0 - yaw_rate_target) * tau_r * (1.0 - decay_r));
   }
 
   Eigen::Vector3d v_true = model_velocity_mps_;

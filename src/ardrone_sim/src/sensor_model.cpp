@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ardrone_common/angles.h"
 #include "validation.h"
 #include "visual_map/camera_model.h"
 
@@ -13,10 +14,6 @@ namespace
 // PWM of a motor in hover (0-255).
 constexpr double kHoverPwm = 165.0;
 
-double wrapAngle(double a)
-{
-  return std::atan2(std::sin(a), std::cos(a));
-}
 }  // namespace
 
 void SensorParams::validate() const
@@ -101,7 +98,7 @@ const SensorSample& SensorModel::update(const DroneState& truth, const World& wo
   }
   s.roll_rad = truth.roll_rad + trim.x() + att_noise.x();
   s.pitch_rad = truth.pitch_rad + trim.y() + att_noise.y();
-  s.yaw_rad = wrapAngle(truth.yaw_rad + yaw_drift_rad_ + att_noise.z());
+  s.yaw_rad = ardrone_common::wrapAngle(truth.yaw_rad + yaw_drift_rad_ + att_noise.z());
 
   // Onboard velocity estimate (heading frame), noisy only while airborne.
   const Eigen::Vector3d v_h = truth.headingVelocity();
@@ -187,7 +184,7 @@ const SensorSample& SensorModel::update(const DroneState& truth, const World& wo
     const Eigen::Matrix3d R_tilt = visual_map::rotationFromRpy(s.roll_rad, s.pitch_rad, 0.0);
     const Eigen::Vector3d b_h = R_tilt * b;
     const Eigen::Vector3d& bw = params_.magnetic_field_world_t;
-    s.magneto_heading_rad = wrapAngle(std::atan2(bw.y(), bw.x()) - std::atan2(b_h.y(), b_h.x()));
+    s.magneto_heading_rad = ardrone_common::wrapAngle(std::atan2(bw.y(), bw.x()) - std::atan2(b_h.y(), b_h.x()));
   }
   if (s.has_pressure)
   {

@@ -80,6 +80,36 @@ double World::groundHeight(double x, double y) const
   return h;
 }
 
+namespace
+{
+// A relative floor image: next to the world YAML, else where the build generates the shipped floors
+// (ARDRONE_SIM_FLOOR_DIRS, ':'-separated: the devel space, then the install space), so that generated images
+// stay out of the source tree. Returns the path next to the YAML when none exists (for the message).
+fs::path generatedFloorPath(const fs::path& yaml_dir, const std::string& image_name)
+{
+  const fs::path beside = yaml_dir / image_name;
+  if (fs::is_regular_file(beside))
+  {
+    return beside;
+  }
+#ifdef ARDRONE_SIM_FLOOR_DIRS
+  const std::string dirs = ARDRONE_SIM_FLOOR_DIRS;
+  std::string::size_type start = 0;
+  while (start <= dirs.size())
+  {
+    const std::string::size_type end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / image_name;
+    if (end > start && fs::is_regular_file(candidate))
+    {
+      return candidate;
+    }
+    start = end + 1;
+  }
+#endif
+  return beside;
+}
+}  // namespace
+
 World makeWorld(const cv::Mat& image_rgb, double resolution_m_per_px, const Eigen::Vector2d& origin_m,
                 std::vector<Obstacle> obstacles)
 {
@@ -127,7 +157,7 @@ World loadWorld(const std::string& yaml_path)
     fs::path image_path(image_name);
     if (image_path.is_relative())
     {
-      image_path = fs::path(yaml_path).parent_path() / image_path;
+      image_path = generatedFloorPath(fs::path(yaml_path).parent_path(), image_name);
     }
     const YAML::Node obstacles = doc.raw("obstacles");
     if (obstacles && !obstacles.IsNull())
@@ -173,7 +203,9 @@ World loadWorld(const std::string& yaml_path)
     if (!fs::is_regular_file(image_path))
     {
       floor.fail("image", "names '" + image_path.string() +
-                              "', which does not exist (generated floors are built by the ardrone_sim_worlds target)");
+                              "', which does not exist (the shipped floors are generated into the devel space by the "
+                              "ardrone_sim_worlds "
+                              "target)");
     }
     cv::Mat bgr;
     try

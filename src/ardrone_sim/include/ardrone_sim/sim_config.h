@@ -8,6 +8,11 @@
 
 #include "ardrone_sim/simulator.h"
 
+namespace ardrone_common
+{
+class ParamSchema;
+}
+
 namespace ardrone_sim
 {
 // The node's own parameters (files, pacing, publishing), ROS-free so that the shipped YAML can be
@@ -36,6 +41,10 @@ struct SimConfig
   SimParams sim;
   NodeParams node;
 };
+
+// Declares every key of config/sim.yaml ('.' between levels: noise.velocity.correlation_s) into `schema`, bound to
+// `config`; the in-class values are the defaults.
+void declareSimConfig(ardrone_common::ParamSchema& schema, SimConfig& config);
 
 // Reads the layout of config/sim.yaml (the node's private parameters, see that file for every
 // key). ardrone_autonomy's names keep their units: euler_angle_max (rad), control_vz_max (mm/s),

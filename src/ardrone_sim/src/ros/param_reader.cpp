@@ -4,22 +4,15 @@
 #include <vector>
 
 #include <ros/console.h>
-#include <ros/param.h>
 
-#include "ardrone_sim/ros/conversions.h"
+#include "ardrone_common/ros/param_reader.h"
 
 namespace ardrone_sim
 {
 SimConfig readSimConfig(const ros::NodeHandle& pnh)
 {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root;
-  if (ros::param::get(pnh.getNamespace(), params))
-  {
-    root = toYaml(params);
-  }
   std::vector<std::string> unknown;
-  SimConfig config = simConfigFromYaml(root, &unknown);
+  SimConfig config = simConfigFromYaml(ardrone_common::namespaceToYaml(pnh), &unknown);
   for (const std::string& key : unknown)
   {
     ROS_WARN_NAMED("params", "ardrone_sim: unknown parameter %s/%s (ignored; see config/sim.yaml)",
