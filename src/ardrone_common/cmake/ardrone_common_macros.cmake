@@ -39,6 +39,6 @@ function(ardrone_check_core target)
   set(_xml core_isolation-${target}.xml)
   string(REPLACE ";" " " _files "${_files}")
   catkin_run_tests_target(core_isolation ${target} ${_xml}
-    COMMAND "/usr/bin/python3 ${ARDRONE_CHECK_CORE_SCRIPT} --name ${target} --library $<TARGET_FILE:${target}> --link-libraries $<JOIN:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,,> --include-dir ${_dir}/include/${PROJECT_NAME} --exclude ${_dir}/include/${PROJECT_NAME}/ros --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/${_xml} ${_files}"
+    COMMAND "/usr/bin/python3 ${ARDRONE_CHECK_CORE_SCRIPT} --name ${target} --library $<TARGET_FILE:${target}> --link-libraries=$<JOIN:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,,> --include-dir ${_dir}/include/${PROJECT_NAME} --exclude ${_dir}/include/${PROJECT_NAME}/ros --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/${_xml} ${_files}"
     DEPENDENCIES ${target})
 endfunction()
