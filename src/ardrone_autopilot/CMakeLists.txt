@@ -1,10 +1,8 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_autopilot)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-
 find_package(catkin REQUIRED COMPONENTS
+  ardrone_common
   ardrone_msgs
   diagnostic_msgs
   diagnostic_updater
@@ -15,18 +13,20 @@ find_package(catkin REQUIRED COMPONENTS
 )
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+ardrone_compile_settings()
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs nav_msgs roscpp std_msgs
+  CATKIN_DEPENDS ardrone_common ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs nav_msgs roscpp std_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
 
-set(OUR_WARNINGS -Wall -Wextra -Werror)
+set(OUR_WARNINGS ${ARDRONE_WARNINGS})
 
+# Include directories per target: the core sees Eigen, yaml-cpp and ardrone_common_core, never the catkin ones.
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 
 # ROS-free core: flight files, maneuver player, velocity controller, waypoint follower.
 add_library(${PROJECT_NAME}_core
@@ -37,7 +37,7 @@ add_library(${PROJECT_NAME}_core
   src/velocity_controller.cpp
   src/waypoint_follower.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${ardrone_common_CORE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 
 # ROS layer: conversions, parameter reader, the node wrapper.
@@ -46,11 +46,13 @@ add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
 )
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OUR_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(autopilot_node src/nodes/autopilot_node.cpp)
+target_include_directories(autopilot_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(autopilot_node ${PROJECT_NAME}_ros)
 target_compile_options(autopilot_node PRIVATE ${OUR_WARNINGS})
 
@@ -66,22 +68,22 @@ if(CATKIN_ENABLE_TESTING)
   # The suite's shipped YAML lives at the workspace root (config/).
   get_filename_component(SUITE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
-  catkin_add_gtest(test_autopilot_core
+  ardrone_add_gtest(${PROJECT_NAME}_test_core
     test/unit/flight_plan_test.cpp
     test/unit/maneuver_player_test.cpp
     test/unit/velocity_controller_test.cpp
     test/unit/waypoint_follower_test.cpp
     test/unit/config_files_test.cpp
-    test/unit/test_main.cpp
   )
-  target_link_libraries(test_autopilot_core ${PROJECT_NAME}_core)
-  target_compile_options(test_autopilot_core PRIVATE ${OUR_WARNINGS})
-  target_compile_definitions(test_autopilot_core PRIVATE SUITE_CONFIG_DIR="${SUITE_ROOT}/config")
+  target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core)
+  target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE SUITE_CONFIG_DIR="${SUITE_ROOT}/config")
 
   # ROS conversions (no roscore needed).
-  catkin_add_gtest(test_autopilot_ros test/unit/conversions_test.cpp test/unit/test_main.cpp)
-  target_link_libraries(test_autopilot_ros ${PROJECT_NAME}_ros)
-  target_compile_options(test_autopilot_ros PRIVATE ${OUR_WARNINGS})
+  ardrone_add_gtest(${PROJECT_NAME}_test_ros test/unit/conversions_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_ros ${PROJECT_NAME}_ros)
+  target_include_directories(${PROJECT_NAME}_test_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+
+  ardrone_check_core(${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   # Node contract without a simulator, then one full 8-shape on the simulator (4x real time).

@@ -8,10 +8,11 @@
     ROS-free core (flight files, player, follower, velocity controller) plus a thin ROS node.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>ardrone_common</depend>
   <depend>ardrone_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>

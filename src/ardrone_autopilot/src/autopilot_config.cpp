@@ -1,51 +1,14 @@
 #include "ardrone_autopilot/autopilot_config.h"
 
 #include <cmath>
-#include <cstdint>
-#include <map>
 #include <stdexcept>
-#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
+#include "ardrone_common/param_schema.h"
+
 namespace ardrone_autopilot
 {
-namespace
-{
-void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, YAML::Node>* out)
-{
-  for (const auto& kv : node)
-  {
-    const std::string key = prefix + kv.first.as<std::string>();
-    if (kv.second.IsMap())
-    {
-      flatten(kv.second, key + "/", out);
-    }
-    else
-    {
-      (*out)[key] = kv.second;
-    }
-  }
-}
-
-template <typename T>
-T scalarAs(const YAML::Node& value, const std::string& key, const char* type_name)
-{
-  if (!value.IsScalar())
-  {
-    throw std::invalid_argument("autopilot config: key '" + key + "' must be a " + type_name);
-  }
-  try
-  {
-    return value.as<T>();
-  }
-  catch (const YAML::Exception&)
-  {
-    throw std::invalid_argument("autopilot config: key '" + key + "' = '" + value.Scalar() + "' is not a " + type_name);
-  }
-}
-}  // namespace
-
 const std::string& AutopilotConfig::poseTopic() const
 {
   return pose_source == "ekf" ? ekf_topic : ground_truth_topic;
@@ -83,54 +46,52 @@ void AutopilotConfig::validate() const
   controller.validate();
 }
 
-std::vector<ParamSpec> paramTable(AutopilotConfig* c)
+void declareConfig(ardrone_common::ParamSchema& s, AutopilotConfig& c, bool with_required)
 {
-  return {
-      {"flight_file", true, &c->flight_file},
-      {"rounds", true, &c->rounds},
-      {"pose_source", true, &c->pose_source},
-      {"ground_truth_topic", false, &c->ground_truth_topic},
-      {"ekf_topic", false, &c->ekf_topic},
-      {"rate_hz", false, &c->rate_hz},
-      {"wait_for_start", false, &c->wait_for_start},
-      {"start_delay_s", false, &c->start_delay_s},
-      {"use_navdata", false, &c->use_navdata},
-      {"limits/x_min_m", false, &c->limits.x_min_m},
-      {"limits/x_max_m", false, &c->limits.x_max_m},
-      {"limits/y_min_m", false, &c->limits.y_min_m},
-      {"limits/y_max_m", false, &c->limits.y_max_m},
-      {"limits/z_min_m", false, &c->limits.z_min_m},
-      {"limits/z_max_m", false, &c->limits.z_max_m},
-      {"limits/max_speed_mps", false, &c->limits.max_speed_mps},
-      {"limits/max_hold_s", false, &c->limits.max_hold_s},
-      {"limits/max_maneuver_ms", false, &c->limits.max_maneuver_ms},
-      {"follower/acceptance_radius_m", false, &c->follower.acceptance_radius_m},
-      {"follower/altitude_tolerance_m", false, &c->follower.altitude_tolerance_m},
-      {"follower/approach_acceleration_mps2", false, &c->follower.approach_acceleration_mps2},
-      {"follower/takeoff_altitude_m", false, &c->follower.takeoff_altitude_m},
-      {"follower/takeoff_timeout_s", false, &c->follower.takeoff_timeout_s},
-      {"follower/pose_timeout_s", false, &c->follower.pose_timeout_s},
-      {"follower/pose_loss_land_s", false, &c->follower.pose_loss_land_s},
-      {"follower/landed_altitude_m", false, &c->follower.landed_altitude_m},
-      {"follower/landing_timeout_s", false, &c->follower.landing_timeout_s},
-      {"follower/final_hold_s", false, &c->follower.final_hold_s},
-      {"follower/settle_speed_mps", false, &c->follower.settle_speed_mps},
-      {"follower/settle_timeout_s", false, &c->follower.settle_timeout_s},
-      {"follower/leg_timeout_margin_s", false, &c->follower.leg_timeout_margin_s},
-      {"controller/speed_per_tilt_mps", false, &c->controller.speed_per_tilt_mps},
-      {"controller/velocity_kp", false, &c->controller.velocity_kp},
-      {"controller/velocity_ki", false, &c->controller.velocity_ki},
-      {"controller/integral_limit_mps", false, &c->controller.integral_limit_mps},
-      {"controller/max_tilt", false, &c->controller.max_tilt},
-      {"controller/position_kp", false, &c->controller.position_kp},
-      {"controller/max_correction_mps", false, &c->controller.max_correction_mps},
-      {"controller/altitude_kp", false, &c->controller.altitude_kp},
-      {"controller/vz_max_mps", false, &c->controller.vz_max_mps},
-      {"controller/max_climb", false, &c->controller.max_climb},
-      {"controller/yaw_kp", false, &c->controller.yaw_kp},
-      {"controller/yaw_rate_max_rad_s", false, &c->controller.yaw_rate_max_rad_s},
-      {"controller/max_turn", false, &c->controller.max_turn},
-  };
+  s.add("flight_file", c.flight_file).required(with_required).doc("path of the flight YAML (the launch gives it)");
+  s.add("rounds", c.rounds).required(with_required).doc("times a waypoint flight is flown");
+  s.add("pose_source", c.pose_source).required(with_required).doc("ground_truth | ekf");
+  s.add("ground_truth_topic", c.ground_truth_topic);
+  s.add("ekf_topic", c.ekf_topic);
+  s.add("rate_hz", c.rate_hz);
+  s.add("wait_for_start", c.wait_for_start);
+  s.add("start_delay_s", c.start_delay_s);
+  s.add("use_navdata", c.use_navdata);
+  s.add("limits/x_min_m", c.limits.x_min_m);
+  s.add("limits/x_max_m", c.limits.x_max_m);
+  s.add("limits/y_min_m", c.limits.y_min_m);
+  s.add("limits/y_max_m", c.limits.y_max_m);
+  s.add("limits/z_min_m", c.limits.z_min_m);
+  s.add("limits/z_max_m", c.limits.z_max_m);
+  s.add("limits/max_speed_mps", c.limits.max_speed_mps);
+  s.add("limits/max_hold_s", c.limits.max_hold_s);
+  s.add("limits/max_maneuver_ms", c.limits.max_maneuver_ms);
+  s.add("follower/acceptance_radius_m", c.follower.acceptance_radius_m);
+  s.add("follower/altitude_tolerance_m", c.follower.altitude_tolerance_m);
+  s.add("follower/approach_acceleration_mps2", c.follower.approach_acceleration_mps2);
+  s.add("follower/takeoff_altitude_m", c.follower.takeoff_altitude_m);
+  s.add("follower/takeoff_timeout_s", c.follower.takeoff_timeout_s);
+  s.add("follower/pose_timeout_s", c.follower.pose_timeout_s);
+  s.add("follower/pose_loss_land_s", c.follower.pose_loss_land_s);
+  s.add("follower/landed_altitude_m", c.follower.landed_altitude_m);
+  s.add("follower/landing_timeout_s", c.follower.landing_timeout_s);
+  s.add("follower/final_hold_s", c.follower.final_hold_s);
+  s.add("follower/settle_speed_mps", c.follower.settle_speed_mps);
+  s.add("follower/settle_timeout_s", c.follower.settle_timeout_s);
+  s.add("follower/leg_timeout_margin_s", c.follower.leg_timeout_margin_s);
+  s.add("controller/speed_per_tilt_mps", c.controller.speed_per_tilt_mps);
+  s.add("controller/velocity_kp", c.controller.velocity_kp);
+  s.add("controller/velocity_ki", c.controller.velocity_ki);
+  s.add("controller/integral_limit_mps", c.controller.integral_limit_mps);
+  s.add("controller/max_tilt", c.controller.max_tilt);
+  s.add("controller/position_kp", c.controller.position_kp);
+  s.add("controller/max_correction_mps", c.controller.max_correction_mps);
+  s.add("controller/altitude_kp", c.controller.altitude_kp);
+  s.add("controller/vz_max_mps", c.controller.vz_max_mps);
+  s.add("controller/max_climb", c.controller.max_climb);
+  s.add("controller/yaw_kp", c.controller.yaw_kp);
+  s.add("controller/yaw_rate_max_rad_s", c.controller.yaw_rate_max_rad_s);
+  s.add("controller/max_turn", c.controller.max_turn);
 }
 
 void applyYaml(const YAML::Node& root, AutopilotConfig* config, bool require_all_required)
@@ -139,56 +100,12 @@ void applyYaml(const YAML::Node& root, AutopilotConfig* config, bool require_all
   {
     throw std::invalid_argument("autopilot config: the top level must be a map of keys");
   }
-  std::map<std::string, YAML::Node> values;
-  flatten(root, "", &values);
-  const std::vector<ParamSpec> table = paramTable(config);
-  for (const auto& kv : values)
+  ardrone_common::ParamSchema schema("autopilot config");
+  declareConfig(schema, *config, require_all_required);
+  const std::vector<std::string> unknown = schema.read(root);
+  if (!unknown.empty())
   {
-    bool known = false;
-    for (const auto& spec : table)
-    {
-      known = known || spec.key == kv.first;
-    }
-    if (!known)
-    {
-      throw std::invalid_argument("autopilot config: unknown key '" + kv.first + "'");
-    }
-  }
-  for (const auto& spec : table)
-  {
-    const auto it = values.find(spec.key);
-    if (it == values.end())
-    {
-      if (spec.required && require_all_required)
-      {
-        throw std::invalid_argument("autopilot config: missing required key '" + spec.key + "'");
-      }
-      continue;
-    }
-    const YAML::Node& v = it->second;
-    const std::string& key = spec.key;
-    std::visit(
-        [&v, &key](auto* field)
-        {
-          using Field = std::remove_pointer_t<decltype(field)>;
-          if constexpr (std::is_same_v<Field, double>)
-          {
-            *field = scalarAs<double>(v, key, "number");
-          }
-          else if constexpr (std::is_same_v<Field, bool>)
-          {
-            *field = scalarAs<bool>(v, key, "boolean");
-          }
-          else if constexpr (std::is_same_v<Field, std::string>)
-          {
-            *field = scalarAs<std::string>(v, key, "string");
-          }
-          else
-          {
-            *field = scalarAs<Field>(v, key, "whole number");
-          }
-        },
-        spec.target);
+    throw std::invalid_argument("autopilot config: unknown key '" + unknown.front() + "'");
   }
 }
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ardrone_common/validation.h"
+
 namespace ardrone_autopilot
 {
 namespace
@@ -14,29 +16,6 @@ double clampAbs(double v, double limit)
   return std::max(-limit, std::min(limit, v));
 }
 
-void requirePositive(double v, const char* name)
-{
-  if (!(std::isfinite(v) && v > 0.0))
-  {
-    throw std::invalid_argument(std::string("controller params: ") + name + " must be a finite number > 0");
-  }
-}
-
-void requireNonNegative(double v, const char* name)
-{
-  if (!(std::isfinite(v) && v >= 0.0))
-  {
-    throw std::invalid_argument(std::string("controller params: ") + name + " must be a finite number >= 0");
-  }
-}
-
-void requireFraction(double v, const char* name)
-{
-  if (!(std::isfinite(v) && v > 0.0 && v <= 1.0))
-  {
-    throw std::invalid_argument(std::string("controller params: ") + name + " must be in (0, 1]");
-  }
-}
 }  // namespace
 
 bool DroneState::isFinite() const
@@ -46,29 +25,26 @@ bool DroneState::isFinite() const
 
 void ControllerParams::validate() const
 {
-  requirePositive(speed_per_tilt_mps, "speed_per_tilt_mps");
-  requireNonNegative(velocity_kp, "velocity_kp");
-  requireNonNegative(velocity_ki, "velocity_ki");
-  requireNonNegative(integral_limit_mps, "integral_limit_mps");
-  requireFraction(max_tilt, "max_tilt");
-  requireNonNegative(position_kp, "position_kp");
-  requireNonNegative(max_correction_mps, "max_correction_mps");
-  requireNonNegative(altitude_kp, "altitude_kp");
-  requirePositive(vz_max_mps, "vz_max_mps");
-  requireFraction(max_climb, "max_climb");
-  requireNonNegative(yaw_kp, "yaw_kp");
-  requirePositive(yaw_rate_max_rad_s, "yaw_rate_max_rad_s");
-  requireFraction(max_turn, "max_turn");
-}
-
-double wrapAngle(double angle_rad)
-{
-  double a = std::fmod(angle_rad + M_PI, 2.0 * M_PI);
-  if (a <= 0.0)
+  try
   {
-    a += 2.0 * M_PI;
+    ardrone_common::requirePositive("speed_per_tilt_mps", speed_per_tilt_mps);
+    ardrone_common::requireNonNegative("velocity_kp", velocity_kp);
+    ardrone_common::requireNonNegative("velocity_ki", velocity_ki);
+    ardrone_common::requireNonNegative("integral_limit_mps", integral_limit_mps);
+    ardrone_common::requireFraction("max_tilt", max_tilt);
+    ardrone_common::requireNonNegative("position_kp", position_kp);
+    ardrone_common::requireNonNegative("max_correction_mps", max_correction_mps);
+    ardrone_common::requireNonNegative("altitude_kp", altitude_kp);
+    ardrone_common::requirePositive("vz_max_mps", vz_max_mps);
+    ardrone_common::requireFraction("max_climb", max_climb);
+    ardrone_common::requireNonNegative("yaw_kp", yaw_kp);
+    ardrone_common::requirePositive("yaw_rate_max_rad_s", yaw_rate_max_rad_s);
+    ardrone_common::requireFraction("max_turn", max_turn);
   }
-  return a - M_PI;
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("controller params: ") + e.what());
+  }
 }
 
 VelocityController::VelocityController(const ControllerParams& params) : params_(params)

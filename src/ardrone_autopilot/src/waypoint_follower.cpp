@@ -8,18 +8,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "ardrone_common/validation.h"
+
 namespace ardrone_autopilot
 {
 namespace
 {
-void requirePositive(double v, const char* name)
-{
-  if (!(std::isfinite(v) && v > 0.0))
-  {
-    throw std::invalid_argument(std::string("follower params: ") + name + " must be a finite number > 0");
-  }
-}
-
 Eigen::Vector2d capNorm(const Eigen::Vector2d& v, double limit)
 {
   const double n = v.norm();
@@ -34,32 +28,30 @@ Eigen::Vector2d xy(const Waypoint& w)
 
 void FollowerParams::validate() const
 {
-  requirePositive(acceptance_radius_m, "acceptance_radius_m");
-  requirePositive(altitude_tolerance_m, "altitude_tolerance_m");
-  requirePositive(approach_acceleration_mps2, "approach_acceleration_mps2");
-  requirePositive(takeoff_altitude_m, "takeoff_altitude_m");
-  requirePositive(takeoff_timeout_s, "takeoff_timeout_s");
-  requirePositive(pose_timeout_s, "pose_timeout_s");
-  requirePositive(pose_loss_land_s, "pose_loss_land_s");
-  requirePositive(landed_altitude_m, "landed_altitude_m");
-  requirePositive(landing_timeout_s, "landing_timeout_s");
-  if (!(std::isfinite(final_hold_s) && final_hold_s >= 0.0))
+  using ardrone_common::require;
+  using ardrone_common::requireNonNegative;
+  using ardrone_common::requirePositive;
+  try
   {
-    throw std::invalid_argument("follower params: final_hold_s must be a finite number >= 0");
+    requirePositive("acceptance_radius_m", acceptance_radius_m);
+    requirePositive("altitude_tolerance_m", altitude_tolerance_m);
+    requirePositive("approach_acceleration_mps2", approach_acceleration_mps2);
+    requirePositive("takeoff_altitude_m", takeoff_altitude_m);
+    requirePositive("takeoff_timeout_s", takeoff_timeout_s);
+    requirePositive("pose_timeout_s", pose_timeout_s);
+    requirePositive("pose_loss_land_s", pose_loss_land_s);
+    requirePositive("landed_altitude_m", landed_altitude_m);
+    requirePositive("landing_timeout_s", landing_timeout_s);
+    requireNonNegative("final_hold_s", final_hold_s);
+    requirePositive("settle_speed_mps", settle_speed_mps);
+    requireNonNegative("settle_timeout_s", settle_timeout_s);
+    requirePositive("leg_timeout_margin_s", leg_timeout_margin_s);
+    require(pose_loss_land_s > pose_timeout_s, "pose_loss_land_s must be greater than pose_timeout_s");
+    require(landed_altitude_m < takeoff_altitude_m, "landed_altitude_m must be below takeoff_altitude_m");
   }
-  requirePositive(settle_speed_mps, "settle_speed_mps");
-  if (!(std::isfinite(settle_timeout_s) && settle_timeout_s >= 0.0))
+  catch (const std::invalid_argument& e)
   {
-    throw std::invalid_argument("follower params: settle_timeout_s must be a finite number >= 0");
-  }
-  requirePositive(leg_timeout_margin_s, "leg_timeout_margin_s");
-  if (!(pose_loss_land_s > pose_timeout_s))
-  {
-    throw std::invalid_argument("follower params: pose_loss_land_s must be greater than pose_timeout_s");
-  }
-  if (!(landed_altitude_m < takeoff_altitude_m))
-  {
-    throw std::invalid_argument("follower params: landed_altitude_m must be below takeoff_altitude_m");
+    throw std::invalid_argument(std::string("follower params: ") + e.what());
   }
 }
 

@@ -1,9 +1,7 @@
 #ifndef ARDRONE_AUTOPILOT_AUTOPILOT_CONFIG_H
 #define ARDRONE_AUTOPILOT_AUTOPILOT_CONFIG_H
 
-#include <cstdint>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "ardrone_autopilot/flight_plan.h"
@@ -15,10 +13,15 @@ namespace YAML
 class Node;
 }
 
+namespace ardrone_common
+{
+class ParamSchema;
+}
+
 namespace ardrone_autopilot
 {
 // Everything the autopilot node is configured with (config/autopilot.yaml, plus the launch's
-// flight_file, rounds and pose_source). Keys are the names in paramTable().
+// flight_file, rounds and pose_source). Keys are the names in declareConfig().
 struct AutopilotConfig
 {
   std::string flight_file;                   // path of the flight YAML
@@ -39,18 +42,9 @@ struct AutopilotConfig
   void validate() const;
 };
 
-// One configuration key: its name (nested keys joined by '/'), whether it must be given, and
-// the field its value goes to (the field's type is the key's type).
-struct ParamSpec
-{
-  using Target = std::variant<double*, int*, int64_t*, bool*, std::string*>;
-  std::string key;
-  bool required;
-  Target target;
-};
-
-// The table of every key of AutopilotConfig, pointing into `config`.
-std::vector<ParamSpec> paramTable(AutopilotConfig* config);
+// Declares every key of AutopilotConfig into `schema` (nested keys joined by '/': controller/velocity_kp), bound
+// to `config`; flight_file, rounds and pose_source are required when with_required (a launch supplies them).
+void declareConfig(ardrone_common::ParamSchema& schema, AutopilotConfig& config, bool with_required);
 
 // Applies a YAML map (the layout of config/autopilot.yaml) to `config`. Throws
 // std::invalid_argument naming the key for mistyped values and unknown keys; missing required

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "ardrone_common/angles.h"
+
 #include "ardrone_autopilot/command.h"
 
 namespace ardrone_autopilot
@@ -68,7 +70,7 @@ private:
 };
 
 // Angle wrapped to (-pi, pi].
-double wrapAngle(double angle_rad);
+using ardrone_common::wrapAngle;
 
 }  // namespace ardrone_autopilot
 

@@ -11,6 +11,7 @@
 #include "ardrone_autopilot/autopilot_config.h"
 #include "ardrone_autopilot/flight_plan.h"
 #include "ardrone_autopilot/waypoint_follower.h"
+#include "ardrone_common/param_schema.h"
 #include "test_drone.h"
 
 namespace ardrone_autopilot
@@ -51,7 +52,9 @@ TEST(ShippedConfig, AutopilotYamlLoadsAndValidates)
   ASSERT_NO_THROW(applyYaml(YAML::LoadFile(std::string(kConfigDir) + "/autopilot.yaml"), &config, false));
   // flight_file is the launch's to give (an absolute path); every other required key is here.
   const YAML::Node root = YAML::LoadFile(std::string(kConfigDir) + "/autopilot.yaml");
-  for (const ParamSpec& spec : paramTable(&config))
+  ardrone_common::ParamSchema schema("test");
+  declareConfig(schema, config, true);
+  for (const ardrone_common::ParamInfo& spec : schema.params())
   {
     if (spec.required && spec.key != "flight_file")
     {

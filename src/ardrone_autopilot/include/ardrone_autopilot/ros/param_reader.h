@@ -10,7 +10,7 @@
 
 namespace ardrone_autopilot
 {
-// Reads AutopilotConfig from the node's private namespace (keys of paramTable(), nested keys as
+// Reads AutopilotConfig from the node's private namespace (keys of declareConfig(), nested keys as
 // sub-namespaces: ~controller/velocity_kp). Throws std::invalid_argument for a missing required
 // key or a mistyped value, naming the full parameter. Unknown keys under the namespace are
 // returned in *unknown (the node warns about them). The result is validated.
