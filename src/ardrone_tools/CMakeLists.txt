@@ -1,30 +1,32 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_tools)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-
-find_package(catkin REQUIRED COMPONENTS ardrone_sim visual_map)
+find_package(catkin REQUIRED COMPONENTS ardrone_common ardrone_sim visual_map)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
+ardrone_compile_settings()
 
 catkin_python_setup()
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS ardrone_sim visual_map
+  CATKIN_DEPENDS ardrone_common ardrone_sim visual_map
   DEPENDS EIGEN3 OpenCV
 )
 
-set(OUR_WARNINGS -Wall -Wextra -Werror)
+set(OUR_WARNINGS ${ARDRONE_WARNINGS})
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
-# ROS-free experiment runners on ardrone_sim_core.
+# ROS-free experiment runners on ardrone_sim_core: only the cores are linked, not ardrone_sim's ROS layer.
+set(TOOLS_CORE_LIBRARIES ${ardrone_sim_LIBRARIES})
+list(FILTER TOOLS_CORE_LIBRARIES INCLUDE REGEX "ardrone_sim_core")
+set(TOOLS_VISUAL_MAP_CORE ${visual_map_LIBRARIES})
+list(FILTER TOOLS_VISUAL_MAP_CORE INCLUDE REGEX "visual_map_core")
 add_library(${PROJECT_NAME}_core src/motion_validation.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${TOOLS_CORE_LIBRARIES} ${TOOLS_VISUAL_MAP_CORE} ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 
 add_executable(motion_validation src/tools/motion_validation_main.cpp)
@@ -47,10 +49,9 @@ install(TARGETS motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTI
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_motion_validation test/unit/motion_validation_test.cpp test/unit/test_main.cpp)
-  target_link_libraries(test_motion_validation ${PROJECT_NAME}_core)
-  target_compile_options(test_motion_validation PRIVATE ${OUR_WARNINGS})
-  target_compile_definitions(test_motion_validation PRIVATE
+  ardrone_add_gtest(${PROJECT_NAME}_test_motion_validation test/unit/motion_validation_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_motion_validation ${PROJECT_NAME}_core)
+  target_compile_definitions(${PROJECT_NAME}_test_motion_validation PRIVATE
     ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
@@ -62,4 +63,6 @@ if(CATKIN_ENABLE_TESTING)
       COMMAND "/usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test/python/test_${py_test}.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_${py_test}.xml"
       DEPENDENCIES motion_validation)
   endforeach()
+
+  ardrone_check_core(${PROJECT_NAME}_core)
 endif()

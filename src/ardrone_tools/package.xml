@@ -8,11 +8,12 @@
     supervisor that records an experiment's bag and ends the launch once the autopilot is done.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
 
+  <depend>ardrone_common</depend>
   <depend>ardrone_sim</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
