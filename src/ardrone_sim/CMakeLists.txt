@@ -48,6 +48,10 @@ include_directories(include)
 #catkin_lint: ignore duplicate_include_path
 include_directories(SYSTEM ${visual_map_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
+# The cores only: visual_map_LIBRARIES also holds what its dependencies export (ardrone_common's ROS layer).
+set(SIM_VISUAL_MAP_CORE ${visual_map_LIBRARIES})
+list(FILTER SIM_VISUAL_MAP_CORE INCLUDE REGEX "visual_map_core")
+
 # ROS-free core: motion model, sensor model, renderer, worlds (Eigen, OpenCV, yaml-cpp and
 # visual_map_core only).
 add_library(${PROJECT_NAME}_core
@@ -65,7 +69,7 @@ add_library(${PROJECT_NAME}_core
   src/world.cpp
   src/yaml_reader.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES}
+target_link_libraries(${PROJECT_NAME}_core ${SIM_VISUAL_MAP_CORE} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES}
   yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_SIM_WARNINGS})
 target_compile_definitions(${PROJECT_NAME}_core PRIVATE

@@ -7,9 +7,10 @@
     translation-only RANSAC of eq. 13-17 and the Kabsch yaw correction, as a ROS-free core.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>ardrone_common</depend>
   <depend>eigen</depend>
   <test_depend>rosunit</test_depend>
 </package>

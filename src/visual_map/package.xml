@@ -8,9 +8,10 @@
     feature grid and the frame-to-canvas homography, as the ROS-free library visual_map_core.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>ardrone_common</depend>
   <build_depend>eigen</build_depend>
   <build_export_depend>eigen</build_export_depend>
   <test_depend>gtest</test_depend>

@@ -1,16 +1,12 @@
 // Benchmark of the localizer's core on synthetic matches (a frame's worth: 150 pairs, 60 %
 // wrong): translation RANSAC (eq. 13-17) at the paper's sample size of 3, and Kabsch on its
-// inliers. Prints a table and writes DIR/localizer_ransac.json.
+// inliers. Prints a table and writes DIR/localizer_ransac.json (ardrone_common's bench report).
 #include <chrono>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "ardrone_common/bench_report.h"
 #include "localizer/kabsch.h"
 #include "localizer/translation_ransac.h"
 
@@ -37,18 +33,10 @@ localizer::PointPairs framePairs(std::mt19937* rng)
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args("localizer core on synthetic matches: translation RANSAC and Kabsch.");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR]\n", argv[0]);
-      return 2;
-    }
+    return 2;
   }
 
   std::mt19937 rng(1);
@@ -77,35 +65,13 @@ int main(int argc, char** argv)
     found += (r.valid && k.valid && (r.translation_m - Eigen::Vector2d(0.2, -0.1)).norm() < 0.005) ? 1 : 0;
   }
 
-  const std::vector<std::pair<const char*, double>> figures = {
-      {"ransac_ms_per_frame", 1e3 * ransac_s / frames},
-      {"ransac_hypotheses_per_s", params.iterations * frames / ransac_s},
-      {"kabsch_us_per_frame", 1e6 * kabsch_s / frames},
-      {"correct_fraction", static_cast<double>(found) / frames},
-  };
-  std::printf("%-28s %14s\n", "figure", "value");
-  for (const auto& f : figures)
-  {
-    std::printf("%-28s %14.4g\n", f.first, f.second);
-  }
-
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  const std::string path = out_dir + "/localizer_ransac.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_localizer_ransac: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"localizer core on 150 synthetic matches per frame (60 % wrong): translation "
-          "RANSAC with 1000 hypotheses of 3 pairs (eq. 13-17), then Kabsch on the inliers; one thread\",\n";
-  json << "  \"units\": \"ms or us per frame, hypotheses per s, fraction of frames with T within 5 mm\"";
-  for (const auto& f : figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("wrote %s\n", path.c_str());
-  return 0;
+  ardrone_common::BenchReport report(
+      "localizer_ransac",
+      "localizer core on 150 synthetic matches per frame (60 % wrong): translation RANSAC with 1000 hypotheses of 3 "
+      "pairs (eq. 13-17), then Kabsch on the inliers; one thread");
+  report.add("ransac_ms_per_frame", 1e3 * ransac_s / frames, "ms");
+  report.add("ransac_hypotheses_per_s", params.iterations * frames / ransac_s, "1/s");
+  report.add("kabsch_us_per_frame", 1e6 * kabsch_s / frames, "us");
+  report.add("correct_fraction", static_cast<double>(found) / frames, "fraction of frames with T within 5 mm");
+  return ardrone_common::finishBench(report, args);
 }

@@ -1,17 +1,16 @@
 // Benchmark of the camera / floor geometry as the simulator's renderer and the maps use it:
 // per-pixel rays of a 640x360 distorted camera computed once, then intersected with the floor
-// for every frame. Prints a table and writes DIR/floor_geometry.json.
+// for every frame. Prints a table and writes DIR/floor_geometry.json (ardrone_common's bench report).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ardrone_common/bench_report.h"
+#include "sample_calibrations.h"  // test/unit: the sample AR.Drone 2 calibrations
 #include "visual_map/floor_geometry.h"
 
 namespace
@@ -25,15 +24,7 @@ double secondsSince(Clock::time_point t0)
 
 visual_map::PinholeCamera bottomCamera()
 {
-  visual_map::CameraIntrinsics in;
-  in.fx = 700.5;
-  in.fy = 701.7;
-  in.cx = 319.5;
-  in.cy = 218.7;
-  in.distortion = {{0.018, 0.052, 0.0, 0.0, 0.0}};
-  in.width_px = 640;
-  in.height_px = 360;
-  return visual_map::PinholeCamera(in);
+  return visual_map::PinholeCamera(visual_map::test::bottomCalibration());
 }
 
 Eigen::Isometry3d poseOfFrame(int i)
@@ -47,18 +38,10 @@ Eigen::Isometry3d poseOfFrame(int i)
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args("visual_map camera/floor geometry on a 640x360 distorted bottom camera.");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR]\n", argv[0]);
-      return 2;
-    }
+    return 2;
   }
 
   const visual_map::PinholeCamera cam = bottomCamera();
@@ -133,43 +116,19 @@ int main(int argc, char** argv)
   }
   const double homography_us = 1e6 * secondsSince(t0) / homographies;
 
-  const std::vector<std::pair<const char*, double>> figures = {
-      {"pixel_to_ray_ns", ray_ns},
-      {"intersect_floor_ns", intersect_ns},
-      {"frame_640x360_intersect_ms", frame_ms},
-      {"frames_per_s_640x360", 1e3 / frame_ms},
-      {"floor_to_pixel_ns", project_ns},
-      {"homography_us", homography_us},
-      {"round_trip_max_error_px", max_round_trip_px},
-      {"floor_hit_fraction", static_cast<double>(hits) / (static_cast<double>(frames) * n_px)},
-      {"homography_ok_fraction", static_cast<double>(homography_ok) / homographies},
-  };
-  std::printf("%-28s %14s\n", "figure", "value");
-  for (const auto& f : figures)
-  {
-    std::printf("%-28s %14.4g\n", f.first, f.second);
-  }
+  ardrone_common::BenchReport report(
+      "floor_geometry",
+      "visual_map camera/floor geometry on a 640x360 plumb_bob bottom camera: per-pixel undistorted rays, ray-floor "
+      "intersection (eq. 5), floor-to-pixel projection, frame-to-canvas homography (eq. 8); one thread");
+  report.add("pixel_to_ray_ns", ray_ns, "ns");
+  report.add("intersect_floor_ns", intersect_ns, "ns");
+  report.add("frame_640x360_intersect_ms", frame_ms, "ms");
+  report.add("frames_per_s_640x360", 1e3 / frame_ms, "frames/s");
+  report.add("floor_to_pixel_ns", project_ns, "ns");
+  report.add("homography_us", homography_us, "us");
+  report.add("round_trip_max_error_px", max_round_trip_px, "px");
+  report.add("floor_hit_fraction", static_cast<double>(hits) / (static_cast<double>(frames) * n_px), "");
+  report.add("homography_ok_fraction", static_cast<double>(homography_ok) / homographies, "");
   std::printf("(checksum %g)\n", checksum);
-
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  const std::string path = out_dir + "/floor_geometry.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_floor_geometry: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"visual_map camera/floor geometry on a 640x360 plumb_bob bottom camera: "
-          "per-pixel undistorted rays, ray-floor intersection (eq. 5), floor-to-pixel projection, "
-          "frame-to-canvas homography (eq. 8); one thread\",\n";
-  json << "  \"units\": \"ns per call for *_ns, us per call for *_us, ms per frame for *_ms, frames per s, px, "
-          "fractions in [0, 1]\"";
-  for (const auto& f : figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("wrote %s\n", path.c_str());
-  return 0;
+  return ardrone_common::finishBench(report, args);
 }

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "ardrone_common/angles.h"
+#include "ardrone_common/testing/sample_calibrations.h"
 #include "visual_map/camera_model.h"
 
 namespace visual_map
@@ -11,35 +13,33 @@ namespace test
 {
 inline double deg(double d)
 {
-  return d * EIGEN_PI / 180.0;
+  return ardrone_common::degToRad(d);
+}
+
+// A sample calibration of ardrone_common's test helpers as visual_map's intrinsics.
+inline CameraIntrinsics toIntrinsics(const ardrone_common::testing::SampleCalibration& c)
+{
+  CameraIntrinsics in;
+  in.fx = c.fx;
+  in.fy = c.fy;
+  in.cx = c.cx;
+  in.cy = c.cy;
+  in.distortion = c.distortion;
+  in.width_px = c.width_px;
+  in.height_px = c.height_px;
+  return in;
 }
 
 // AR.Drone 2 sample bottom calibration at 640x360 (ardrone_autonomy data/camera_info/ardrone_bottom.yaml).
 inline CameraIntrinsics bottomCalibration()
 {
-  CameraIntrinsics in;
-  in.fx = 700.5;
-  in.fy = 701.7;
-  in.cx = 319.5;
-  in.cy = 218.7;
-  in.distortion = {{0.018, 0.052, 0.0, 0.0, 0.0}};
-  in.width_px = 640;
-  in.height_px = 360;
-  return in;
+  return toIntrinsics(ardrone_common::testing::ardrone2Bottom());
 }
 
 // AR.Drone 2 sample front calibration at 640x360: strong barrel distortion.
 inline CameraIntrinsics frontCalibration()
 {
-  CameraIntrinsics in;
-  in.fx = 569.9;
-  in.fy = 568.0;
-  in.cx = 331.4;
-  in.cy = 135.9;
-  in.distortion = {{-0.527, 0.274, 0.021, -0.0064, 0.0}};
-  in.width_px = 640;
-  in.height_px = 360;
-  return in;
+  return toIntrinsics(ardrone_common::testing::ardrone2Front());
 }
 
 }  // namespace test
