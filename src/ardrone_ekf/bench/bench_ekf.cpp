@@ -1,18 +1,18 @@
 // Benchmark of the EKF core: microseconds per prediction and per update of each input, per late fix
 // with the replay of 150 ms of 200 Hz history, and the CPU share of the node's two estimators (map and
 // odom) on the AR.Drone's stream: 200 Hz imu (attitude + accelerometer) and velocity, 25 Hz sonar, 1 Hz
-// fixes 150 ms late. ROS message handling is not included. Prints a table and writes DIR/ekf.json.
+// fixes 150 ms late. ROS message handling is not included. Prints a table and writes DIR/ekf.json (ardrone_common's
+// bench report).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "../test/common/synthetic.h"
+#include "ardrone_common/bench_report.h"
 #include "ardrone_ekf/estimator.h"
 
 namespace
@@ -49,18 +49,11 @@ ardrone_ekf::EkfParams benchParams(const ardrone_ekf::synthetic::Trajectory& tra
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args(
+      "ardrone_ekf core: time per prediction, update and late fix; CPU of the node's filters.");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR]\n", argv[0]);
-      return 2;
-    }
+    return 2;
   }
 
   namespace syn = ardrone_ekf::synthetic;
@@ -70,7 +63,11 @@ int main(int argc, char** argv)
   const ardrone_ekf::EkfParams params = benchParams(traj, noise);
   std::vector<syn::Truth> truth;
   const std::vector<Measurement> stream = syn::simulate(traj, 1.0, 61.0, noise, params, {}, {}, &truth);
-  std::vector<std::pair<std::string, double>> figures;
+  ardrone_common::BenchReport report(
+      "ekf",
+      "ardrone_ekf core (14-state EKF, Release): time per prediction and per update of each input, per 150 ms late "
+      "fix (history insertion + replay of 200 Hz imu/accel/velocity and 25 Hz sonar), and the node's two estimators "
+      "(map + odom) on 60 s of 200 Hz imu + velocity, 25 Hz sonar and 1 Hz fixes; ROS message handling excluded");
   double checksum = 0.0;
 
   // Prediction and single updates on a converged state.
@@ -89,7 +86,7 @@ int main(int argc, char** argv)
     {
       ekf.predict(s, t0s + 0.005 * (i + 1));
     }
-    figures.emplace_back("predict_us", 1e6 * secondsSince(t0) / n);
+    report.add("predict_us", 1e6 * secondsSince(t0) / n, "us");
     checksum += s.x(0);
   }
   const char* names[] = {"update_imu_us", "update_accel_us", "update_velocity_us", "update_sonar_us", "update_pose_us"};
@@ -119,7 +116,7 @@ int main(int argc, char** argv)
     {
       ekf.update(s, m);
     }
-    figures.emplace_back(names[input], 1e6 * secondsSince(t0) / n);
+    report.add(names[input], 1e6 * secondsSince(t0) / n, "us");
     checksum += s.x(0);
   }
 
@@ -131,7 +128,7 @@ int main(int argc, char** argv)
     {
       est.process(m);
     }
-    figures.emplace_back("process_in_order_us", 1e6 * secondsSince(t0) / stream.size());
+    report.add("process_in_order_us", 1e6 * secondsSince(t0) / stream.size(), "us");
     checksum += est.latest().x(0);
   }
 
@@ -159,10 +156,10 @@ int main(int argc, char** argv)
         }
       }
     }
-    figures.emplace_back("late_fix_150ms_replay_us", 1e6 * late_s / fixes);
-    figures.emplace_back("late_fix_replayed_measurements",
-                         static_cast<double>(est.replayedMeasurements() - replayed0) / fixes);
-    figures.emplace_back("history_entries", static_cast<double>(est.historySize()));
+    report.add("late_fix_150ms_replay_us", 1e6 * late_s / fixes, "us");
+    report.add("late_fix_replayed_measurements", static_cast<double>(est.replayedMeasurements() - replayed0) / fixes,
+               "count");
+    report.add("history_entries", static_cast<double>(est.historySize()), "count");
     checksum += est.latest().x(0);
   }
 
@@ -194,35 +191,10 @@ int main(int argc, char** argv)
     }
     const double cpu = cpuSeconds() - c0;
     const double simulated = 60.0;
-    figures.emplace_back("core_ms_per_simulated_s", 1e3 * cpu / simulated);
-    figures.emplace_back("cpu_share_percent_of_one_core", 100.0 * cpu / simulated);
+    report.add("core_ms_per_simulated_s", 1e3 * cpu / simulated, "ms CPU per simulated s");
+    report.add("cpu_share_percent_of_one_core", 100.0 * cpu / simulated, "%");
   }
 
-  std::printf("%-34s %12s\n", "ardrone_ekf", "value");
-  for (const auto& f : figures)
-  {
-    std::printf("%-34s %12.3f\n", f.first.c_str(), f.second);
-  }
   std::printf("(checksum %.3f)\n", checksum);
-
-  const std::string path = out_dir + "/ekf.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_ekf: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"ardrone_ekf core (14-state EKF, Release): time per prediction and per update "
-          "of each input, per 150 ms late fix (history insertion + replay of 200 Hz imu/accel/velocity and 25 Hz "
-          "sonar), and the node's two estimators (map + odom) on 60 s of 200 Hz imu + velocity, 25 Hz sonar and "
-          "1 Hz fixes; ROS message handling excluded\",\n";
-  json << "  \"units\": \"*_us microseconds per call, late_fix_replayed_measurements and history_entries counts, "
-          "core_ms_per_simulated_s ms of process CPU per simulated second, cpu_share_percent_of_one_core percent\"";
-  for (const auto& f : figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("wrote %s\n", path.c_str());
-  return 0;
+  return ardrone_common::finishBench(report, args);
 }
