@@ -4,7 +4,7 @@
   <version>0.1.0</version>
   <description>Messages and services shared by the AR.Drone localization suite (no code).</description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
-  <license>BSD</license>
+  <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
