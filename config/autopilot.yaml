@@ -47,8 +47,9 @@ follower:
 # feed-forward and adds a PI on the velocity error, in the drone's heading frame:
 # tilt = (v_des + velocity_kp e + velocity_ki integral(e)) / speed_per_tilt_mps, e = v_des - v.
 controller:
-  speed_per_tilt_mps: 8.901   # steady speed per unit tilt, m/s: 0.2967 * euler_angle_max in deg; 30 deg
-                              # (the paper, the simulator) gives 8.901; a drone set to 12 deg needs 3.56; default 8.901
+  speed_per_tilt_mps: 8.840   # steady speed per unit tilt, m/s: 0.2967 * euler_angle_max in deg; 0.52 rad
+                              # (the paper's 30 deg as the drone accepts it, the simulator) gives 8.840; a drone
+                              # set to 12 deg needs 3.56; default 8.840
   velocity_kp: 3.0            # extra velocity set-point per m/s of velocity error (dimensionless); default 3.0
   velocity_ki: 0.5            # extra velocity set-point per m of integrated velocity error, 1/s; default 0.5
   integral_limit_mps: 0.3     # cap on the integral term, m/s; default 0.3

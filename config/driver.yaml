@@ -1,6 +1,6 @@
 # ardrone_driver_node parameters (private namespace). Loaded by launch/include/driver.launch; every
 # key is optional except drone_ip and model. Unknown keys are reported at start-up. Protocol facts
-# behind the values: /work/shared/reference/ardrone_protocol.md (sections cited as "§").
+# behind the values: docs/PROTOCOL.md (sections cited as "§").
 
 # --- network -------------------------------------------------------------------------------------
 # IPv4 address of the drone (its own access point hands out .2-.5 and sits at .1). Required.

@@ -27,8 +27,9 @@ publish_ground_truth_tf: true # broadcast tf map -> ground_truth (for rviz; neve
 cmd_vel_timeout_s: 0.5        # s without cmd_vel -> auto-hover, like the driver; 0 = never. Default 0.5.
 
 # --- drone configuration (ardrone_autonomy names and units) ------------------------------------
-euler_angle_max: 0.5236       # rad, maximum tilt (control:euler_angle_max); 30 deg reproduces Table 1
-                              # (the SDK's own default is 0.21). Default 0.5236.
+euler_angle_max: 0.52         # rad, maximum tilt (control:euler_angle_max); the largest value the drone
+                              # accepts (docs/PROTOCOL.md), the paper's 30 deg; the SDK's own default is
+                              # 0.21. Default 0.52.
 control_vz_max: 700.0         # mm/s, vertical speed at linear.z = 1. Default 700.
 control_yaw: 1.745            # rad/s, yaw rate at angular.z = 1 (100 deg/s). Default 1.745.
 altitude_max: 3000.0          # mm above the surface below; climbing stops there. Default 3000.

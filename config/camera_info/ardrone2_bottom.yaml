@@ -1,6 +1,6 @@
 # AR.Drone 2.0 bottom camera as streamed: the QVGA sensor upscaled into the 640x360 stream.
 # Sample calibration published with ardrone_autonomy (AutonomyLab/ardrone_autonomy,
-# data/camera_info/ardrone_bottom.yaml), as quoted in ardrone_protocol.md section 6: fx 700.5,
+# data/camera_info/ardrone_bottom.yaml), as quoted in docs/PROTOCOL.md §6: fx 700.5,
 # fy 701.7, cx 319.5, cy 218.7, k1 0.018, k2 0.052 (p1, p2, k3 not given: 0). Pinhole FOV about
 # 49 x 29 deg. One drone's calibration: calibrate your own.
 image_width: 640

@@ -1,6 +1,6 @@
 # AR.Drone 2.0 front camera, 640x360 live stream (H264_360P). Sample calibration published with
 # ardrone_autonomy (AutonomyLab/ardrone_autonomy, data/camera_info/ardrone_front.yaml), as quoted in
-# ardrone_protocol.md section 6; it is one drone's calibration, not yours: calibrate your own
+# docs/PROTOCOL.md §6; it is one drone's calibration, not yours: calibrate your own
 # (camera_calibration) and save it here or in ~/.ros/camera_info/ardrone_front.yaml.
 # cy = 135.9 is far from the image centre (180) in that sample; check it on your drone.
 image_width: 640

@@ -26,7 +26,7 @@
        doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
   <arg name="front_calibration" default="$(dirname)/../../src/ardrone_sim/config/ardrone2_front_emulated.yaml"/>
   <arg name="euler_angle_max_rad" default="0.52"
-       doc="the driver's control:euler_angle_max: config/sim.yaml flies the paper's 30 deg (0.5236 rad); the driver accepts at most 0.52 (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
+       doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md 3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
   <arg name="video_latency_s" default="0.105"
        doc="subtracted from image arrival stamps: the simulated camera's latency (config/sim.yaml noise.video_latency 0.1 s) plus ~5 ms of encoding, transport and decoding"/>
   <arg name="output" default="screen"/>

@@ -7,6 +7,7 @@ set(ARDRONE_DRIVER_WARNINGS -Wall -Wextra -Werror)
 
 set(ARDRONE_DRIVER_CATKIN_DEPS
   ardrone_msgs
+  ardrone_protocol
   camera_info_manager
   diagnostic_msgs
   diagnostic_updater
@@ -31,23 +32,15 @@ catkin_package(
 # ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
 # that none of its files includes a ROS or message header.
 set(ARDRONE_DRIVER_CORE_SOURCES
-  src/at_commands.cpp
   src/config_handshake.cpp
   src/driver_params.cpp
   src/drone_link.cpp
-  src/navdata.cpp
-  src/net.cpp
-  src/pave.cpp
   src/video_decoder.cpp
 )
 set(ARDRONE_DRIVER_CORE_HEADERS
-  include/${PROJECT_NAME}/at_commands.h
   include/${PROJECT_NAME}/config_handshake.h
   include/${PROJECT_NAME}/driver_params.h
   include/${PROJECT_NAME}/drone_link.h
-  include/${PROJECT_NAME}/navdata.h
-  include/${PROJECT_NAME}/net.h
-  include/${PROJECT_NAME}/pave.h
   include/${PROJECT_NAME}/video_decoder.h
 )
 foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
@@ -57,8 +50,10 @@ foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
   endif()
 endforeach()
 add_library(${PROJECT_NAME}_core ${ARDRONE_DRIVER_CORE_SOURCES})
+# Its only suite dependency is ardrone_protocol (ROS-free too): its include directory, not the catkin-wide ones.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_core PRIVATE PkgConfig::LIBAV)
+target_include_directories(${PROJECT_NAME}_core SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC ${ardrone_protocol_CORE_LIBRARIES} PRIVATE PkgConfig::LIBAV)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
 # Thin ROS layer: conversions, parameter reader, the wrapper class.
@@ -103,27 +98,21 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_DRIVER_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   get_filename_component(ARDRONE_DRIVER_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config" ABSOLUTE)
 
-  catkin_add_gtest(driver_at_commands_test test/unit/at_commands_test.cpp)
-  target_link_libraries(driver_at_commands_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_at_commands_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-
-  catkin_add_gtest(driver_navdata_test test/unit/navdata_test.cpp)
-  target_link_libraries(driver_navdata_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_navdata_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_compile_definitions(driver_navdata_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
   catkin_add_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
   target_link_libraries(driver_pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
   target_compile_options(driver_pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
   target_compile_definitions(driver_pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   catkin_add_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
   target_link_libraries(driver_drone_link_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
 
   catkin_add_gtest(driver_params_test test/unit/params_test.cpp)
   target_link_libraries(driver_params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
   target_compile_options(driver_params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_params_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
   target_compile_definitions(driver_params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
 
   catkin_add_gtest(driver_conversions_test test/unit/conversions_test.cpp)
@@ -135,6 +124,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
   target_link_libraries(driver_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)

@@ -3,9 +3,9 @@
   <name>ardrone_driver</name>
   <version>0.1.0</version>
   <description>
-    Parrot AR.Drone 1.0/2.0 driver written from the published protocol facts: a ROS-free protocol
-    library (AT commands, config ACK handshake, navdata decoder and encoder, PaVE framing, H.264
-    decoding with libavcodec) and a ROS node with ardrone_autonomy's control interface.
+    Parrot AR.Drone 1.0/2.0 driver on ardrone_protocol's wire formats: a ROS-free session library
+    (config ACK handshake, bootstrap, keep-alive and link-loss rules, H.264 decoding with
+    libavcodec) and a ROS node with ardrone_autonomy's control interface.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
   <license>BSD</license>
@@ -14,6 +14,7 @@
   <buildtool_depend>pkg-config</buildtool_depend>
 
   <depend>ardrone_msgs</depend>
+  <depend>ardrone_protocol</depend>
   <depend>camera_info_manager</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>

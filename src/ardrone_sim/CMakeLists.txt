@@ -8,6 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(catkin REQUIRED COMPONENTS
   ardrone_driver
   ardrone_msgs
+  ardrone_protocol
   diagnostic_msgs
   diagnostic_updater
   geometry_msgs
@@ -33,7 +34,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros
-  CATKIN_DEPENDS ardrone_driver ardrone_msgs diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
+  CATKIN_DEPENDS ardrone_driver ardrone_msgs ardrone_protocol diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
     roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_eigen tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
@@ -61,7 +62,8 @@ add_library(${PROJECT_NAME}_core
   src/world.cpp
   src/yaml_reader.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${ardrone_protocol_LIBRARIES} ${OpenCV_LIBRARIES}
+  yaml-cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_SIM_WARNINGS})
 
 # ROS layer: conversions, the parameter reader, the node's wrapper class.
@@ -94,7 +96,8 @@ add_library(${PROJECT_NAME}_emulator
   src/emulator/sockets.cpp
   src/emulator/video_stream.cpp
 )
-target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_driver_LIBRARIES} PkgConfig::LIBAV
+target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_driver_LIBRARIES} ${ardrone_protocol_LIBRARIES}
+  PkgConfig::LIBAV
   Threads::Threads)
 target_compile_options(${PROJECT_NAME}_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
 

@@ -26,6 +26,7 @@
 
   <depend>ardrone_driver</depend>
   <depend>ardrone_msgs</depend>
+  <depend>ardrone_protocol</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>ffmpeg</depend>

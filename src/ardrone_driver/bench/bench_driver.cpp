@@ -25,11 +25,11 @@
 #include <unistd.h>
 
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/navdata.h"
-#include "ardrone_driver/net.h"
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/ros/conversions.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/navdata.h"
+#include "ardrone_protocol/net.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -65,7 +65,7 @@ double percentile(std::vector<double> v, double q)
 }
 
 // Everything publishNavdata() builds for one packet.
-void convertAll(const NavdataPacket& p, const ros::Time& stamp)
+void convertAll(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp)
 {
   const ardrone_msgs::Navdata n = toNavdataMsg(p, stamp, "base_link");
   sensor_msgs::Imu imu;
@@ -90,14 +90,14 @@ struct Results
 
 void benchNavdataDecode(const std::vector<uint8_t>& capture, Results& r)
 {
-  NavdataPacket p;
+  ardrone_protocol::NavdataPacket p;
   size_t n = 0;
   const auto t0 = Clock::now();
   while (seconds(t0, Clock::now()) < 1.0)
   {
     for (int i = 0; i < 1000; ++i)
     {
-      if (decodeNavdata(capture.data(), capture.size(), p) != NavdataStatus::kOk)
+      if (ardrone_protocol::decodeNavdata(capture.data(), capture.size(), p) != ardrone_protocol::NavdataStatus::kOk)
       {
         std::fprintf(stderr, "bench_driver: the capture does not decode\n");
         std::exit(1);
@@ -111,13 +111,13 @@ void benchNavdataDecode(const std::vector<uint8_t>& capture, Results& r)
   r.add("navdata_decode_cpu_share_at_200hz_percent", 200.0 / (n / dt) * 100.0);
 
   // Decode + sequence rule + session update + every message conversion.
-  NavdataPacket src;
-  decodeNavdata(capture.data(), capture.size(), src);
+  ardrone_protocol::NavdataPacket src;
+  ardrone_protocol::decodeNavdata(capture.data(), capture.size(), src);
   std::vector<std::vector<uint8_t>> packets;
   for (uint32_t s = 1; s <= 1000; ++s)
   {
     src.sequence = s;
-    packets.push_back(encodeNavdata(src));
+    packets.push_back(ardrone_protocol::encodeNavdata(src));
   }
   size_t m = 0;
   const auto t1 = Clock::now();
@@ -137,11 +137,11 @@ void benchNavdataDecode(const std::vector<uint8_t>& capture, Results& r)
 
 void benchNavdataLatency(const std::vector<uint8_t>& capture, Results& r)
 {
-  UdpSocket rx;
+  ardrone_protocol::UdpSocket rx;
   rx.bind("127.0.0.1", 0);
-  const Endpoint to = makeEndpoint("127.0.0.1", rx.localPort());
-  NavdataPacket src;
-  decodeNavdata(capture.data(), capture.size(), src);
+  const ardrone_protocol::Endpoint to = ardrone_protocol::makeEndpoint("127.0.0.1", rx.localPort());
+  ardrone_protocol::NavdataPacket src;
+  ardrone_protocol::decodeNavdata(capture.data(), capture.size(), src);
   constexpr int kPackets = 1000;
   std::vector<std::atomic<double>> send_s(kPackets + 1);
   std::atomic<bool> done{false};
@@ -149,33 +149,33 @@ void benchNavdataLatency(const std::vector<uint8_t>& capture, Results& r)
   std::thread sender(
       [&]
       {
-        UdpSocket tx;
+        ardrone_protocol::UdpSocket tx;
         tx.bind("127.0.0.1", 0);
         for (uint32_t s = 1; s <= kPackets && !done; ++s)
         {
           src.sequence = s;
-          const std::vector<uint8_t> d = encodeNavdata(src);
+          const std::vector<uint8_t> d = ardrone_protocol::encodeNavdata(src);
           send_s[s].store(seconds(epoch, Clock::now()));
           tx.sendTo(to, d.data(), d.size());
           std::this_thread::sleep_for(std::chrono::microseconds(2000));  // 500 Hz
         }
       });
   DroneLink link{DroneLink::Params{}};
-  std::vector<uint8_t> buf(kNavdataMaxBytes + 1);
+  std::vector<uint8_t> buf(ardrone_protocol::kNavdataMaxBytes + 1);
   std::vector<double> in_process_us;
   std::vector<double> end_to_end_us;
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   while (static_cast<int>(in_process_us.size()) < kPackets && Clock::now() < deadline)
   {
     size_t size = 0;
-    Endpoint from;
-    if (rx.receive(buf.data(), buf.size(), size, from, 0.1) != IoResult::kData)
+    ardrone_protocol::Endpoint from;
+    if (rx.receive(buf.data(), buf.size(), size, from, 0.1) != ardrone_protocol::IoResult::kData)
     {
       continue;
     }
     const auto t0 = Clock::now();
-    NavdataPacket p;
-    if (link.onNavdataDatagram(buf.data(), size, seconds(epoch, t0), p) != NavdataStatus::kOk)
+    ardrone_protocol::NavdataPacket p;
+    if (link.onNavdataDatagram(buf.data(), size, seconds(epoch, t0), p) != ardrone_protocol::NavdataStatus::kOk)
     {
       continue;
     }
@@ -193,12 +193,12 @@ void benchNavdataLatency(const std::vector<uint8_t>& capture, Results& r)
   r.add("navdata_send_to_ready_p99_us", percentile(end_to_end_us, 0.99));
 }
 
-std::vector<PaveFrame> parseFrames(const std::vector<uint8_t>& stream)
+std::vector<ardrone_protocol::PaveFrame> parseFrames(const std::vector<uint8_t>& stream)
 {
-  PaveParser parser;
+  ardrone_protocol::PaveParser parser;
   parser.feed(stream.data(), stream.size());
-  std::vector<PaveFrame> frames;
-  PaveFrame f;
+  std::vector<ardrone_protocol::PaveFrame> frames;
+  ardrone_protocol::PaveFrame f;
   while (parser.next(f))
   {
     frames.push_back(f);
@@ -206,7 +206,7 @@ std::vector<PaveFrame> parseFrames(const std::vector<uint8_t>& stream)
   return frames;
 }
 
-void benchVideoDecode(const std::vector<PaveFrame>& frames, Results& r)
+void benchVideoDecode(const std::vector<ardrone_protocol::PaveFrame>& frames, Results& r)
 {
   // Frames 3..19 of pave.bin: an IDR and 16 P-frames, 640x368 -> 640x360 rgb8.
   VideoDecoder decoder;
@@ -226,7 +226,7 @@ void benchVideoDecode(const std::vector<PaveFrame>& frames, Results& r)
   r.add("h264_decode_cpu_share_at_30fps_percent", 30.0 / fps * 100.0);
 }
 
-void benchVideoLatency(const std::vector<PaveFrame>& frames, Results& r)
+void benchVideoLatency(const std::vector<ardrone_protocol::PaveFrame>& frames, Results& r)
 {
   const int listen_fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   sockaddr_in a{};
@@ -245,30 +245,31 @@ void benchVideoLatency(const std::vector<PaveFrame>& frames, Results& r)
         ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
         for (int n = 0; n < kFrames; ++n)
         {
-          const PaveFrame& f = frames[3 + n % (frames.size() - 3)];
-          const std::vector<uint8_t> wire = encodePaveFrame(f.header, f.payload.data(), f.payload.size());
+          const ardrone_protocol::PaveFrame& f = frames[3 + n % (frames.size() - 3)];
+          const std::vector<uint8_t> wire =
+              ardrone_protocol::encodePaveFrame(f.header, f.payload.data(), f.payload.size());
           ::send(fd, wire.data(), wire.size(), MSG_NOSIGNAL);
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
         ::close(fd);
       });
-  TcpClient tcp;
-  tcp.connect(makeEndpoint("127.0.0.1", ntohs(a.sin_port)), 1.0);
-  PaveParser parser;
+  ardrone_protocol::TcpClient tcp;
+  tcp.connect(ardrone_protocol::makeEndpoint("127.0.0.1", ntohs(a.sin_port)), 1.0);
+  ardrone_protocol::PaveParser parser;
   VideoDecoder decoder;
   std::vector<uint8_t> buf(1 << 16);
   std::vector<double> latency_ms;
   while (true)
   {
     size_t size = 0;
-    const IoResult res = tcp.receive(buf.data(), buf.size(), size, 1.0);
-    if (res != IoResult::kData)
+    const ardrone_protocol::IoResult res = tcp.receive(buf.data(), buf.size(), size, 1.0);
+    if (res != ardrone_protocol::IoResult::kData)
     {
       break;
     }
     const auto t0 = Clock::now();
     parser.feed(buf.data(), size);
-    PaveFrame f;
+    ardrone_protocol::PaveFrame f;
     while (parser.next(f))
     {
       DecodedImage img;
@@ -307,7 +308,7 @@ int main(int argc, char** argv)
   using ardrone_driver::Results;
   Results r;
   const std::vector<uint8_t> capture = ardrone_driver::readFile(data_dir + "/navdata.bin");
-  const std::vector<ardrone_driver::PaveFrame> frames =
+  const std::vector<ardrone_protocol::PaveFrame> frames =
       ardrone_driver::parseFrames(ardrone_driver::readFile(data_dir + "/pave.bin"));
   if (frames.size() != 20)
   {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/navdata.h"
 
 namespace ardrone_driver
 {
@@ -59,7 +59,7 @@ void ConfigHandshake::onNavdataState(uint32_t state)
 
 bool ConfigHandshake::ackBit() const
 {
-  return (last_state_ & kStateCommandAck) != 0;
+  return (last_state_ & ardrone_protocol::kStateCommandAck) != 0;
 }
 
 std::vector<ConfigHandshake::Result> ConfigHandshake::takeResults()

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ardrone_driver/net.h"
+#include "ardrone_protocol/net.h"
 
 namespace ardrone_driver
 {
@@ -29,7 +29,7 @@ void requireIp(const std::string& ip, const char* name)
 {
   try
   {
-    makeEndpoint(ip, 0);
+    ardrone_protocol::makeEndpoint(ip, 0);
   }
   catch (const std::invalid_argument&)
   {
@@ -113,35 +113,6 @@ void FrameMount::validate() const
   }
   require(std::fabs(std::sqrt(n2) - 1.0) < 1e-3,
           "frames/" + child_frame_id + "/xyzw must be a unit quaternion, norm is " + std::to_string(std::sqrt(n2)));
-}
-
-std::string findConfigValue(const std::string& dump, const std::string& key)
-{
-  std::istringstream lines(dump.substr(0, dump.find('\0')));
-  std::string line;
-  while (std::getline(lines, line))
-  {
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos || eq == 0)
-    {
-      continue;
-    }
-    const size_t kb = line.find_first_not_of(" \t");
-    const size_t ke = line.find_last_not_of(" \t", eq - 1);
-    if (kb == std::string::npos || ke == std::string::npos || kb > ke || line.compare(kb, ke - kb + 1, key) != 0 ||
-        ke - kb + 1 != key.size())
-    {
-      continue;
-    }
-    const size_t vb = line.find_first_not_of(" \t", eq + 1);
-    if (vb == std::string::npos)
-    {
-      return "";
-    }
-    const size_t ve = line.find_last_not_of(" \t\r");
-    return line.substr(vb, ve - vb + 1);
-  }
-  return "";
 }
 
 }  // namespace ardrone_driver

@@ -83,28 +83,29 @@ void DroneLink::Params::validate() const
           "emergency_toggle_timeout_s must be in (0, 10] s, got " + std::to_string(emergency_toggle_timeout_s));
   require(navdata_options >= 0 && navdata_options <= 0x3FFFFFFF,
           "navdata_options must be a bitmask in [0, 0x3FFFFFFF], got " + std::to_string(navdata_options));
-  // Ranges of the SDK's config keys (ardrone_protocol.md 3.2).
-  require(euler_angle_max_rad > 0.0 && euler_angle_max_rad <= 0.52,
-          "euler_angle_max_rad must be in (0, 0.52] rad (30 deg), got " + std::to_string(euler_angle_max_rad));
-  require(control_vz_max_mm_s >= 200.0 && control_vz_max_mm_s <= 2000.0,
+  // Accepted ranges of the drone's config keys (docs/PROTOCOL.md §3.2).
+  require(ardrone_protocol::eulerAngleMaxAccepted(euler_angle_max_rad),
+          "euler_angle_max_rad must be in (0, 0.52] rad (the Developer Guide's limit), got " +
+              std::to_string(euler_angle_max_rad));
+  require(ardrone_protocol::controlVzMaxAccepted(control_vz_max_mm_s),
           "control_vz_max_mm_s must be in [200, 2000] mm/s, got " + std::to_string(control_vz_max_mm_s));
-  require(control_yaw_rad_s >= 0.7 && control_yaw_rad_s <= 6.11,
+  require(ardrone_protocol::controlYawAccepted(control_yaw_rad_s),
           "control_yaw_rad_s must be in [0.7, 6.11] rad/s, got " + std::to_string(control_yaw_rad_s));
-  require(altitude_max_mm >= 500 && altitude_max_mm <= 100000,
+  require(ardrone_protocol::altitudeMaxAccepted(altitude_max_mm),
           "altitude_max_mm must be in [500, 100000] mm, got " + std::to_string(altitude_max_mm));
-  const int channels = model == 1 ? 4 : 2;
+  const int channels = ardrone_protocol::videoChannelCount(model);
   require(video_channel >= 0 && video_channel < channels,
           "video_channel must be in [0, " + std::to_string(channels - 1) + "] for AR.Drone " + std::to_string(model) +
               ".0, got " + std::to_string(video_channel));
   if (model == 2)
   {
-    require(video_codec >= 0x80 && video_codec <= 0x88,
+    require(video_codec >= ardrone_protocol::kCodecFirst20 && video_codec <= ardrone_protocol::kCodecLast20,
             "video_codec must be an AR.Drone 2.0 codec in [0x80, 0x88] (129 = H264_360P), got " +
                 std::to_string(video_codec));
   }
   else
   {
-    require(video_codec == 0x20 || video_codec == 0x40,
+    require(video_codec == ardrone_protocol::kCodecUvlc || video_codec == ardrone_protocol::kCodecP264,
             "video_codec must be 32 (UVLC) or 64 (P264) for AR.Drone 1.0, got " + std::to_string(video_codec));
   }
   require(codec_fps >= 1 && codec_fps <= 60, "codec_fps must be in [1, 60], got " + std::to_string(codec_fps));
@@ -175,10 +176,11 @@ void DroneLink::queueStartupConfig()
   startup_config_pending_ = true;
 }
 
-NavdataStatus DroneLink::onNavdataDatagram(const uint8_t* data, size_t size, double now_s, NavdataPacket& out)
+ardrone_protocol::NavdataStatus DroneLink::onNavdataDatagram(const uint8_t* data, size_t size, double now_s,
+                                                             ardrone_protocol::NavdataPacket& out)
 {
-  const NavdataStatus status = receiver_.receive(data, size, out);
-  if (status != NavdataStatus::kOk)
+  const ardrone_protocol::NavdataStatus status = receiver_.receive(data, size, out);
+  if (status != ardrone_protocol::NavdataStatus::kOk)
   {
     return status;
   }
@@ -190,7 +192,7 @@ NavdataStatus DroneLink::onNavdataDatagram(const uint8_t* data, size_t size, dou
     {
       // Whatever cmd_vel was current before or during the loss is stale now.
       have_cmd_ = false;
-      pcmd_ = hoverPcmd();
+      pcmd_ = ardrone_protocol::hoverPcmd();
       handshake_.restart();
     }
     lost_ = false;
@@ -200,7 +202,7 @@ NavdataStatus DroneLink::onNavdataDatagram(const uint8_t* data, size_t size, dou
   last_state_ = out.state;
   handshake_.onNavdataState(out.state);
 
-  const bool bootstrap = (out.state & kStateNavdataBootstrap) != 0;
+  const bool bootstrap = (out.state & ardrone_protocol::kStateNavdataBootstrap) != 0;
   if (first)
   {
     queueStartupConfig();
@@ -211,7 +213,7 @@ NavdataStatus DroneLink::onNavdataDatagram(const uint8_t* data, size_t size, dou
     queueStartupConfig();
   }
 
-  const bool emergency = (out.state & kStateEmergency) != 0;
+  const bool emergency = (out.state & ardrone_protocol::kStateEmergency) != 0;
   if (select_ && emergency != emergency_at_toggle_)
   {
     select_ = false;
@@ -231,7 +233,7 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
   {
     lost_ = true;
     have_cmd_ = false;
-    pcmd_ = hoverPcmd();
+    pcmd_ = ardrone_protocol::hoverPcmd();
     receiver_.resetSequence();
     event(LinkEvent::Type::kLinkLost, "no navdata for " + numberText(now_s - last_navdata_s_) + " s");
   }
@@ -243,7 +245,7 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
   if (have_cmd_ && now_s - cmd_time_s_ > params_.cmd_vel_timeout_s)
   {
     have_cmd_ = false;
-    pcmd_ = hoverPcmd();
+    pcmd_ = ardrone_protocol::hoverPcmd();
     event(LinkEvent::Type::kCmdVelTimeout, "no cmd_vel for " + numberText(params_.cmd_vel_timeout_s) + " s: hover");
   }
   if (select_ && now_s - select_since_s_ > params_.emergency_toggle_timeout_s)
@@ -253,9 +255,9 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
 
   out.commands.push_back(encoder_.ref(start_, select_));
   // While the link is lost nothing moves the drone; after it, only a cmd_vel received afterwards.
-  out.commands.push_back(encoder_.pcmd(have_cmd_ && !lost_ ? pcmd_ : hoverPcmd()));
-  const bool bootstrap = (last_state_ & kStateNavdataBootstrap) != 0;
-  if (alive && (last_state_ & kStateComWatchdog) != 0 && !bootstrap)
+  out.commands.push_back(encoder_.pcmd(have_cmd_ && !lost_ ? pcmd_ : ardrone_protocol::hoverPcmd()));
+  const bool bootstrap = (last_state_ & ardrone_protocol::kStateNavdataBootstrap) != 0;
+  if (alive && (last_state_ & ardrone_protocol::kStateComWatchdog) != 0 && !bootstrap)
   {
     out.commands.push_back(encoder_.comwdg());
   }
@@ -273,7 +275,7 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
         out.commands.push_back(encoder_.led(o.animation, o.frequency_hz, o.duration));
         break;
       case OneShot::Kind::kConfigDump:
-        out.commands.push_back(encoder_.ctrl(kCtrlConfigGet));
+        out.commands.push_back(encoder_.ctrl(ardrone_protocol::kCtrlConfigGet));
         break;
     }
   }
@@ -292,7 +294,7 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
     }
     else if (h.action == ConfigHandshake::Action::kSendAckCtrl)
     {
-      out.commands.push_back(encoder_.ctrl(kCtrlAck));
+      out.commands.push_back(encoder_.ctrl(ardrone_protocol::kCtrlAck));
     }
     for (const ConfigHandshake::Result& r : handshake_.takeResults())
     {
@@ -319,15 +321,15 @@ DroneLink::TickOutput DroneLink::tick(double now_s)
   return out;
 }
 
-bool DroneLink::setVelocity(const VelocityCommand& cmd, double now_s)
+bool DroneLink::setVelocity(const ardrone_protocol::VelocityCommand& cmd, double now_s)
 {
-  if (!isFinite(cmd))
+  if (!ardrone_protocol::isFinite(cmd))
   {
     have_cmd_ = false;
-    pcmd_ = hoverPcmd();
+    pcmd_ = ardrone_protocol::hoverPcmd();
     return false;
   }
-  pcmd_ = cmdVelToPcmd(cmd);
+  pcmd_ = ardrone_protocol::cmdVelToPcmd(cmd);
   have_cmd_ = pcmd_.flag != 0;
   cmd_time_s_ = now_s;
   return true;
@@ -346,13 +348,13 @@ void DroneLink::land()
 void DroneLink::toggleEmergency(double now_s)
 {
   select_ = true;
-  emergency_at_toggle_ = (last_state_ & kStateEmergency) != 0;
+  emergency_at_toggle_ = (last_state_ & ardrone_protocol::kStateEmergency) != 0;
   select_since_s_ = now_s;
 }
 
 bool DroneLink::flatTrim()
 {
-  if ((last_state_ & kStateFlying) != 0)
+  if ((last_state_ & ardrone_protocol::kStateFlying) != 0)
   {
     return false;
   }
@@ -362,7 +364,7 @@ bool DroneLink::flatTrim()
 
 bool DroneLink::calibrateMagnetometer()
 {
-  if ((last_state_ & kStateFlying) == 0)
+  if ((last_state_ & ardrone_protocol::kStateFlying) == 0)
   {
     return false;
   }
@@ -377,7 +379,7 @@ void DroneLink::setLedAnimation(int animation, float frequency_hz, int duration_
 
 bool DroneLink::setFlightAnimation(int animation, int duration_ms)
 {
-  const int default_ms = flightAnimationDefaultDurationMs(animation);
+  const int default_ms = ardrone_protocol::flightAnimationDefaultDurationMs(animation);
   if (default_ms < 0 || duration_ms < 0)
   {
     return false;
@@ -420,7 +422,7 @@ LinkState DroneLink::state(double now_s) const
   {
     return LinkState::kLost;
   }
-  if ((last_state_ & kStateNavdataBootstrap) != 0)
+  if ((last_state_ & ardrone_protocol::kStateNavdataBootstrap) != 0)
   {
     return LinkState::kBootstrap;
   }

@@ -40,7 +40,7 @@ struct VideoDecoder::Impl
   bool open(int pave_codec)
   {
     close();
-    const AVCodecID id = pave_codec == kPaveCodecMpeg4Avc ? AV_CODEC_ID_H264 : AV_CODEC_ID_MPEG4;
+    const AVCodecID id = pave_codec == ardrone_protocol::kPaveCodecMpeg4Avc ? AV_CODEC_ID_H264 : AV_CODEC_ID_MPEG4;
     const AVCodec* codec = avcodec_find_decoder(id);
     if (codec == nullptr)
     {
@@ -123,21 +123,22 @@ void VideoDecoder::reset()
   impl_->have_keyframe = false;
 }
 
-VideoDecodeStatus VideoDecoder::decode(const PaveFrame& in, DecodedImage& out)
+VideoDecodeStatus VideoDecoder::decode(const ardrone_protocol::PaveFrame& in, DecodedImage& out)
 {
   Impl& d = *impl_;
-  const PaveHeader& h = in.header;
-  if ((h.control & kPaveControlAdvertisement) != 0)
+  const ardrone_protocol::PaveHeader& h = in.header;
+  if ((h.control & ardrone_protocol::kPaveControlAdvertisement) != 0)
   {
     return record(VideoDecodeStatus::kAdvertisement);
   }
-  if (h.video_codec != kPaveCodecMpeg4Avc && h.video_codec != kPaveCodecMpeg4Visual)
+  if (h.video_codec != ardrone_protocol::kPaveCodecMpeg4Avc && h.video_codec != ardrone_protocol::kPaveCodecMpeg4Visual)
   {
     return record(VideoDecodeStatus::kUnsupportedCodec);
   }
-  const bool keyframe = h.frame_type == kPaveFrameIdr ||
-                        (h.video_codec == kPaveCodecMpeg4Visual && h.frame_type == kPaveFrameI) ||
-                        (h.video_codec == kPaveCodecMpeg4Avc && containsH264Idr(in.payload.data(), in.payload.size()));
+  const bool keyframe =
+      h.frame_type == ardrone_protocol::kPaveFrameIdr ||
+      (h.video_codec == ardrone_protocol::kPaveCodecMpeg4Visual && h.frame_type == ardrone_protocol::kPaveFrameI) ||
+      (h.video_codec == ardrone_protocol::kPaveCodecMpeg4Avc && containsH264Idr(in.payload.data(), in.payload.size()));
   if (d.open_codec != h.video_codec)
   {
     d.have_keyframe = false;
@@ -194,7 +195,7 @@ VideoDecodeStatus VideoDecoder::decode(const PaveFrame& in, DecodedImage& out)
   return record(status);
 }
 
-VideoDecodeStatus VideoDecoder::convert(const PaveHeader& h, double arrival_s, DecodedImage& out)
+VideoDecodeStatus VideoDecoder::convert(const ardrone_protocol::PaveHeader& h, double arrival_s, DecodedImage& out)
 {
   Impl& d = *impl_;
   const int width = h.display_width != 0 ? h.display_width : d.frame->width;

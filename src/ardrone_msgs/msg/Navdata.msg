@@ -3,7 +3,7 @@
 # yaw about z, counter-clockwise positive seen from above). The drone itself reports x forward,
 # y right, z down; the driver negates y, z, pitch and yaw (as ardrone_autonomy does).
 # A field whose option block was absent from the packet keeps its zero value; `options_present`
-# says which blocks arrived (bit n = option tag n, see ardrone_protocol.md section 4.3).
+# says which blocks arrived (bit n = option tag n, see docs/PROTOCOL.md §4.3).
 
 Header header                   # stamp: arrival time minus the configured latency; frame_id: base_link
 
@@ -13,7 +13,7 @@ uint32 options_present          # bit n set = option block with tag n was decode
 float64 drone_time              # s, drone clock since boot (option 1; wraps every 2048 s)
 uint32 drone_time_raw           # raw option-1 word: upper 11 bits seconds, lower 21 bits microseconds
 
-# --- drone state word (ardrone_protocol.md section 4.2) ---
+# --- drone state word (docs/PROTOCOL.md §4.2) ---
 uint32 state                    # raw 32-bit drone state bit field
 bool flying                     # bit 0
 bool video_enabled              # bit 1
@@ -37,7 +37,7 @@ bool com_watchdog               # bit 30: no AT traffic for 50 ms
 bool emergency                  # bit 31
 bool vision_defined             # header vision flag
 
-# --- control state (demo block ctrl_state; ardrone_protocol.md section 4.4) ---
+# --- control state (demo block ctrl_state; docs/PROTOCOL.md §4.4) ---
 uint8 CTRL_DEFAULT=0
 uint8 CTRL_INIT=1
 uint8 CTRL_LANDED=2

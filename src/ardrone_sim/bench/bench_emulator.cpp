@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/net.h"
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/net.h"
+#include "ardrone_protocol/pave.h"
 #include "ardrone_sim/emulator/emulator.h"
 
 namespace
@@ -73,16 +73,16 @@ int main(int argc, char** argv)
         });
     emulator.start();
 
-    const ardrone_driver::Endpoint navdata_ep = ardrone_driver::makeEndpoint("127.0.0.1", emulator.navdataPort());
-    const ardrone_driver::Endpoint at_ep = ardrone_driver::makeEndpoint("127.0.0.1", emulator.atPort());
-    ardrone_driver::UdpSocket navdata, at;
+    const ardrone_protocol::Endpoint navdata_ep = ardrone_protocol::makeEndpoint("127.0.0.1", emulator.navdataPort());
+    const ardrone_protocol::Endpoint at_ep = ardrone_protocol::makeEndpoint("127.0.0.1", emulator.atPort());
+    ardrone_protocol::UdpSocket navdata, at;
     navdata.bind("127.0.0.1", 0);
     at.bind("127.0.0.1", 0);
     ardrone_driver::DroneLink::Params lp;
     lp.codec_fps = 15;
     ardrone_driver::DroneLink link(lp);
-    ardrone_driver::TcpClient video;
-    ardrone_driver::PaveParser parser;
+    ardrone_protocol::TcpClient video;
+    ardrone_protocol::PaveParser parser;
     ardrone_driver::VideoDecoder decoder;
     std::vector<uint8_t> buffer(1 << 16);
 
@@ -100,19 +100,19 @@ int main(int argc, char** argv)
       {
         next_tick += std::chrono::milliseconds(30);
         const ardrone_driver::DroneLink::TickOutput out = link.tick(now);
-        for (const std::string& d : ardrone_driver::packDatagrams(out.commands))
+        for (const std::string& d : ardrone_protocol::packDatagrams(out.commands))
         {
           at.sendTo(at_ep, reinterpret_cast<const uint8_t*>(d.data()), d.size());
         }
         if (out.send_navdata_trigger)
         {
-          navdata.sendTo(navdata_ep, ardrone_driver::kNavdataTrigger, sizeof(ardrone_driver::kNavdataTrigger));
+          navdata.sendTo(navdata_ep, ardrone_protocol::kNavdataTrigger, sizeof(ardrone_protocol::kNavdataTrigger));
         }
         if (!took_off && link.state(now) == ardrone_driver::LinkState::kConnected)
         {
           took_off = true;
           link.takeoff();
-          video.connect(ardrone_driver::makeEndpoint("127.0.0.1", emulator.videoPort()), 1.0);
+          video.connect(ardrone_protocol::makeEndpoint("127.0.0.1", emulator.videoPort()), 1.0);
         }
         if (took_off && now > 3.0)
         {
@@ -128,13 +128,13 @@ int main(int argc, char** argv)
           break;
         }
       }
-      uint8_t datagram[ardrone_driver::kNavdataMaxBytes];
+      uint8_t datagram[ardrone_protocol::kNavdataMaxBytes];
       size_t size = 0;
-      ardrone_driver::Endpoint from;
-      while (navdata.receive(datagram, sizeof(datagram), size, from, 0.0) == ardrone_driver::IoResult::kData)
+      ardrone_protocol::Endpoint from;
+      while (navdata.receive(datagram, sizeof(datagram), size, from, 0.0) == ardrone_protocol::IoResult::kData)
       {
-        ardrone_driver::NavdataPacket p;
-        if (link.onNavdataDatagram(datagram, size, secondsSince(t0), p) == ardrone_driver::NavdataStatus::kOk &&
+        ardrone_protocol::NavdataPacket p;
+        if (link.onNavdataDatagram(datagram, size, secondsSince(t0), p) == ardrone_protocol::NavdataStatus::kOk &&
             measuring)
         {
           const double t = secondsSince(measure_start);
@@ -148,10 +148,10 @@ int main(int argc, char** argv)
       }
       if (video.connected())
       {
-        if (video.receive(buffer.data(), buffer.size(), size, 0.001) == ardrone_driver::IoResult::kData)
+        if (video.receive(buffer.data(), buffer.size(), size, 0.001) == ardrone_protocol::IoResult::kData)
         {
           parser.feed(buffer.data(), size);
-          ardrone_driver::PaveFrame frame;
+          ardrone_protocol::PaveFrame frame;
           while (parser.next(frame))
           {
             ardrone_driver::DecodedImage image;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ardrone_protocol/at_commands.h"
+
 namespace ardrone_sim
 {
 namespace
 {
-constexpr double kHoverEpsilon = 1e-6;
-
 double clampFraction(double value, bool* clamped)
 {
   if (value > 1.0 || value < -1.0)
@@ -32,9 +32,14 @@ TwistConversion commandFromTwist(double linear_x, double linear_y, double linear
       return out;
     }
   }
-  const bool near_zero = std::abs(linear_x) <= kHoverEpsilon && std::abs(linear_y) <= kHoverEpsilon &&
-                         std::abs(linear_z) <= kHoverEpsilon && std::abs(angular_z) <= kHoverEpsilon;
-  if (near_zero && angular_x == 0.0 && angular_y == 0.0)
+  ardrone_protocol::VelocityCommand twist;
+  twist.linear_x = linear_x;
+  twist.linear_y = linear_y;
+  twist.linear_z = linear_z;
+  twist.angular_x = angular_x;
+  twist.angular_y = angular_y;
+  twist.angular_z = angular_z;
+  if (ardrone_protocol::isHoverCommand(twist))
   {
     return out;
   }

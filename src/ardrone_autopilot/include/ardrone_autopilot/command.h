@@ -5,8 +5,8 @@
 
 namespace ardrone_autopilot
 {
-// One control command in cmd_vel semantics (ardrone_autonomy, REP-103 signs; ardrone_protocol.md
-// 7.3). Each field is a fraction in [-1, 1]: tilt_forward and tilt_left of the drone's
+// One control command in cmd_vel semantics (ardrone_autonomy, REP-103 signs; docs/PROTOCOL.md
+// §7.3). Each field is a fraction in [-1, 1]: tilt_forward and tilt_left of the drone's
 // euler_angle_max (tilt_forward > 0 = nose down = accelerate forward), climb of control_vz_max
 // (> 0 = up), turn_left of control_yaw (> 0 = counter-clockwise seen from above).
 // hover = true asks for the drone's own position hold: the fields are ignored and an all-zero

@@ -25,7 +25,7 @@ struct DroneState
 // velocity units, so they do not change with euler_angle_max.
 struct ControllerParams
 {
-  double speed_per_tilt_mps = 8.901;  // eq. 18 with theta_max = 30 deg (the paper's and the simulator's)
+  double speed_per_tilt_mps = 8.840;  // eq. 18 with theta_max = 0.52 rad (the simulator's, docs/PROTOCOL.md §3.2)
   double velocity_kp = 3.0;           // extra velocity set-point per m/s of velocity error (1)
   double velocity_ki = 0.5;           // extra velocity set-point per m of integrated velocity error (1/s)
   double integral_limit_mps = 0.3;    // cap on |velocity_ki * integral|, m/s

@@ -17,7 +17,7 @@ struct ConfigEntry
   bool with_ids = false;
 };
 
-// The config ACK handshake (ardrone_protocol.md 2.4) as a state machine on explicit time:
+// The config ACK handshake (docs/PROTOCOL.md §2.4) as a state machine on explicit time:
 //   idle -> (ACK bit 6 still set? send AT*CTRL=5 until it clears) -> send CONFIG -> wait for bit 6
 //   -> send AT*CTRL=5 until bit 6 clears -> done, next entry.
 // One config is in flight at a time. A CONFIG that is not acknowledged within ack_timeout_s is

@@ -141,10 +141,6 @@ struct FrameMount
   void validate() const;
 };
 
-// Parses the text of the drone's configuration dump (AT*CTRL=4 over TCP 5559): lines
-// "section:key = value"; the dump ends with a NUL byte. Returns the value of `key`, or "" if absent.
-std::string findConfigValue(const std::string& dump, const std::string& key);
-
 }  // namespace ardrone_driver
 
 #endif  // ARDRONE_DRIVER_DRIVER_PARAMS_H

@@ -5,17 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/at_commands.h"
 #include "ardrone_driver/config_handshake.h"
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/config_keys.h"
+#include "ardrone_protocol/navdata.h"
 
 namespace ardrone_driver
 {
-// The navdata trigger datagram: int32 1 = unicast (ardrone_protocol.md 1.2).
-constexpr uint8_t kNavdataTrigger[4] = {0x01, 0x00, 0x00, 0x00};
-// AR.Drone 1.0 UDP video wake-up byte (ardrone_protocol.md 5.1).
-constexpr uint8_t kVideoWakeup = 0x01;
-
 // Link state as the diagnostics report it.
 enum class LinkState
 {
@@ -95,12 +91,13 @@ public:
 
   // A navdata datagram that came from the drone's address. Decodes it, applies the sequence rule
   // and updates the session. Returns the decode status; `out` is valid on kOk.
-  NavdataStatus onNavdataDatagram(const uint8_t* data, size_t size, double now_s, NavdataPacket& out);
+  ardrone_protocol::NavdataStatus onNavdataDatagram(const uint8_t* data, size_t size, double now_s,
+                                                    ardrone_protocol::NavdataPacket& out);
   // Everything to send on this AT tick.
   TickOutput tick(double now_s);
 
   // cmd_vel. Returns false (and hovers) for a non-finite command.
-  bool setVelocity(const VelocityCommand& cmd, double now_s);
+  bool setVelocity(const ardrone_protocol::VelocityCommand& cmd, double now_s);
   void takeoff();
   void land();
   // Emergency toggle: holds REF SELECT until the drone's emergency bit flips (or a timeout).
@@ -146,7 +143,7 @@ public:
   {
     return !have_cmd_;
   }
-  const NavdataStats& navdataStats() const
+  const ardrone_protocol::NavdataStats& navdataStats() const
   {
     return receiver_.stats();
   }
@@ -171,9 +168,9 @@ private:
   }
 
   Params params_;
-  AtEncoder encoder_;
+  ardrone_protocol::AtEncoder encoder_;
   ConfigHandshake handshake_;
-  NavdataReceiver receiver_;
+  ardrone_protocol::NavdataReceiver receiver_;
   std::vector<LinkEvent> events_;
   // Commands sent once, on the next tick.
   struct OneShot
@@ -201,7 +198,7 @@ private:
   double startup_config_done_s_ = 0.0;
 
   bool have_cmd_ = false;
-  PcmdArgs pcmd_;
+  ardrone_protocol::PcmdArgs pcmd_;
   double cmd_time_s_ = 0.0;
 
   bool start_ = false;

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "ardrone_driver/pave.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -47,7 +47,7 @@ public:
   VideoDecoder(const VideoDecoder&) = delete;
   VideoDecoder& operator=(const VideoDecoder&) = delete;
 
-  VideoDecodeStatus decode(const PaveFrame& frame, DecodedImage& out);
+  VideoDecodeStatus decode(const ardrone_protocol::PaveFrame& frame, DecodedImage& out);
   // Forget the stream (reconnect): wait for a new IDR.
   void reset();
 
@@ -58,7 +58,7 @@ public:
 
 private:
   struct Impl;
-  VideoDecodeStatus convert(const PaveHeader& header, double arrival_s, DecodedImage& out);
+  VideoDecodeStatus convert(const ardrone_protocol::PaveHeader& header, double arrival_s, DecodedImage& out);
   VideoDecodeStatus record(VideoDecodeStatus s)
   {
     ++counts_[static_cast<size_t>(s)];

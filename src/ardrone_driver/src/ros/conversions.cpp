@@ -52,7 +52,8 @@ std::array<double, 4> quaternionFromRpy(double roll, double pitch, double yaw)
           cr * cp * cy + sr * sp * sy};
 }
 
-ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id)
+ardrone_msgs::Navdata toNavdataMsg(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp,
+                                   const std::string& frame_id)
 {
   ardrone_msgs::Navdata m;
   m.header.stamp = stamp;
@@ -62,34 +63,34 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   if (p.time)
   {
     m.drone_time_raw = p.time->time_raw;
-    m.drone_time = droneTimeSeconds(p.time->time_raw);
+    m.drone_time = ardrone_protocol::droneTimeSeconds(p.time->time_raw);
   }
   m.state = p.state;
-  m.flying = p.hasState(kStateFlying);
-  m.video_enabled = p.hasState(kStateVideo);
-  m.vision_enabled = p.hasState(kStateVision);
-  m.altitude_control = p.hasState(kStateAltitude);
-  m.command_ack = p.hasState(kStateCommandAck);
-  m.camera_ready = p.hasState(kStateCamera);
-  m.navdata_demo = p.hasState(kStateNavdataDemo);
-  m.navdata_bootstrap = p.hasState(kStateNavdataBootstrap);
-  m.motors_problem = p.hasState(kStateMotors);
-  m.com_lost = p.hasState(kStateComLost);
-  m.software_fault = p.hasState(kStateSoftwareFault);
-  m.battery_low = p.hasState(kStateVbatLow);
-  m.user_emergency = p.hasState(kStateUserEmergency);
-  m.magneto_needs_calibration = p.hasState(kStateMagnetoNeedsCalib);
-  m.angles_out_of_range = p.hasState(kStateAnglesOutOfRange);
-  m.wind_too_strong = p.hasState(kStateWind);
-  m.ultrasound_deaf = p.hasState(kStateUltrasound);
-  m.cutout = p.hasState(kStateCutout);
-  m.com_watchdog = p.hasState(kStateComWatchdog);
-  m.emergency = p.hasState(kStateEmergency);
+  m.flying = p.hasState(ardrone_protocol::kStateFlying);
+  m.video_enabled = p.hasState(ardrone_protocol::kStateVideo);
+  m.vision_enabled = p.hasState(ardrone_protocol::kStateVision);
+  m.altitude_control = p.hasState(ardrone_protocol::kStateAltitude);
+  m.command_ack = p.hasState(ardrone_protocol::kStateCommandAck);
+  m.camera_ready = p.hasState(ardrone_protocol::kStateCamera);
+  m.navdata_demo = p.hasState(ardrone_protocol::kStateNavdataDemo);
+  m.navdata_bootstrap = p.hasState(ardrone_protocol::kStateNavdataBootstrap);
+  m.motors_problem = p.hasState(ardrone_protocol::kStateMotors);
+  m.com_lost = p.hasState(ardrone_protocol::kStateComLost);
+  m.software_fault = p.hasState(ardrone_protocol::kStateSoftwareFault);
+  m.battery_low = p.hasState(ardrone_protocol::kStateVbatLow);
+  m.user_emergency = p.hasState(ardrone_protocol::kStateUserEmergency);
+  m.magneto_needs_calibration = p.hasState(ardrone_protocol::kStateMagnetoNeedsCalib);
+  m.angles_out_of_range = p.hasState(ardrone_protocol::kStateAnglesOutOfRange);
+  m.wind_too_strong = p.hasState(ardrone_protocol::kStateWind);
+  m.ultrasound_deaf = p.hasState(ardrone_protocol::kStateUltrasound);
+  m.cutout = p.hasState(ardrone_protocol::kStateCutout);
+  m.com_watchdog = p.hasState(ardrone_protocol::kStateComWatchdog);
+  m.emergency = p.hasState(ardrone_protocol::kStateEmergency);
   m.vision_defined = p.vision_defined != 0;
 
   if (p.demo)
   {
-    const NavdataDemo& d = *p.demo;
+    const ardrone_protocol::NavdataDemo& d = *p.demo;
     m.ctrl_state_major = static_cast<uint16_t>(d.ctrl_state >> 16);
     m.ctrl_state_minor = static_cast<uint16_t>(d.ctrl_state & 0xFFFF);
     m.battery_percent = static_cast<float>(d.battery_percent);
@@ -101,7 +102,7 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   }
   if (p.raw_measures)
   {
-    const NavdataRawMeasures& r = *p.raw_measures;
+    const ardrone_protocol::NavdataRawMeasures& r = *p.raw_measures;
     m.battery_voltage = static_cast<float>(r.vbat_raw_mv * 1e-3);
     m.sonar_echo_start = r.us_debut_echo;
     m.sonar_echo_end = r.us_fin_echo;
@@ -117,7 +118,7 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   }
   if (p.phys_measures)
   {
-    const NavdataPhysMeasures& ph = *p.phys_measures;
+    const ardrone_protocol::NavdataPhysMeasures& ph = *p.phys_measures;
     fromDroneAxes(m.linear_acceleration, ph.phys_accs_mg, kGravity * 1e-3);
     fromDroneAxes(m.angular_velocity, ph.phys_gyros_deg_s, kDegToRad);
     // The field is labelled K by node-ar-drone, but the capture reads 45.3 next to the
@@ -126,7 +127,7 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   }
   if (p.altitude)
   {
-    const NavdataAltitude& a = *p.altitude;
+    const ardrone_protocol::NavdataAltitude& a = *p.altitude;
     m.altitude_vision = static_cast<float>(a.altitude_vision_mm * 1e-3);
     m.altitude_vz = static_cast<float>(a.altitude_vz_mm_s * 1e-3);
     m.altitude_reference = static_cast<float>(a.altitude_ref_mm * 1e-3);
@@ -134,7 +135,7 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   }
   if (p.magneto)
   {
-    const NavdataMagneto& g = *p.magneto;
+    const ardrone_protocol::NavdataMagneto& g = *p.magneto;
     for (size_t i = 0; i < 3; ++i)
     {
       m.magnetometer_raw[i] = g.m_raw[i];
@@ -166,8 +167,8 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   }
   if (p.vision_detect)
   {
-    const NavdataVisionDetect& v = *p.vision_detect;
-    const size_t n = std::min<size_t>(v.nb_detected, NavdataVisionDetect::kMaxDetections);
+    const ardrone_protocol::NavdataVisionDetect& v = *p.vision_detect;
+    const size_t n = std::min<size_t>(v.nb_detected, ardrone_protocol::NavdataVisionDetect::kMaxDetections);
     m.tags_count = static_cast<uint32_t>(n);
     for (size_t i = 0; i < n; ++i)
     {
@@ -191,7 +192,7 @@ ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& p, const ros::Time& stam
   return m;
 }
 
-bool toImuMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
+bool toImuMsg(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
               const std::array<double, 3>& orientation_stddev_rad, const std::array<double, 3>& gyro_stddev_rad_s,
               const std::array<double, 3>& accel_stddev_m_s2, sensor_msgs::Imu& out)
 {
@@ -227,7 +228,7 @@ bool toImuMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string&
   return true;
 }
 
-bool toVelocityMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
+bool toVelocityMsg(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
                    const std::array<double, 3>& stddev_m_s, geometry_msgs::TwistWithCovarianceStamped& out)
 {
   if (!p.demo)
@@ -247,8 +248,8 @@ bool toVelocityMsg(const NavdataPacket& p, const ros::Time& stamp, const std::st
   return true;
 }
 
-bool toRangeMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id, double field_of_view_rad,
-                double min_range_m, double max_range_m, sensor_msgs::Range& out)
+bool toRangeMsg(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
+                double field_of_view_rad, double min_range_m, double max_range_m, sensor_msgs::Range& out)
 {
   double range_m = 0.0;
   if (p.altitude)
@@ -273,7 +274,7 @@ bool toRangeMsg(const NavdataPacket& p, const ros::Time& stamp, const std::strin
   return true;
 }
 
-bool toMagneticFieldMsg(const NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
+bool toMagneticFieldMsg(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp, const std::string& frame_id,
                         sensor_msgs::MagneticField& out)
 {
   if (!p.magneto)

@@ -57,10 +57,10 @@ DriverRos::DriverRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
       pnh_(pnh),
       params_(loadParams(pnh)),
       start_(std::chrono::steady_clock::now()),
-      navdata_ep_(makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.navdata_port))),
-      at_ep_(makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.at_port))),
-      video_ep_(makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.video_port))),
-      control_ep_(makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.control_port))),
+      navdata_ep_(ardrone_protocol::makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.navdata_port))),
+      at_ep_(ardrone_protocol::makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.at_port))),
+      video_ep_(ardrone_protocol::makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.video_port))),
+      control_ep_(ardrone_protocol::makeEndpoint(params_.drone_ip, static_cast<uint16_t>(params_.control_port))),
       link_(params_.link),
       it_(nh_)
 {
@@ -184,19 +184,19 @@ double DriverRos::monoNow() const
 
 void DriverRos::navdataLoop()
 {
-  std::vector<uint8_t> buffer(kNavdataMaxBytes + 1);
+  std::vector<uint8_t> buffer(ardrone_protocol::kNavdataMaxBytes + 1);
   while (running_)
   {
     size_t size = 0;
-    Endpoint from;
-    const IoResult r = navdata_socket_.receive(buffer.data(), buffer.size(), size, from, 0.05);
-    if (r == IoResult::kError)
+    ardrone_protocol::Endpoint from;
+    const ardrone_protocol::IoResult r = navdata_socket_.receive(buffer.data(), buffer.size(), size, from, 0.05);
+    if (r == ardrone_protocol::IoResult::kError)
     {
       // ECONNREFUSED while nobody listens on the drone's navdata port: the trigger is re-sent.
       ROS_DEBUG_THROTTLE_NAMED(5.0, "navdata", "navdata socket: %s", navdata_socket_.lastError().c_str());
       continue;
     }
-    if (r != IoResult::kData)
+    if (r != ardrone_protocol::IoResult::kData)
     {
       continue;
     }
@@ -208,13 +208,13 @@ void DriverRos::navdataLoop()
                               from.toString().c_str(), navdata_ep_.toString().c_str());
       continue;
     }
-    NavdataPacket packet;
-    NavdataStatus status = NavdataStatus::kOk;
+    ardrone_protocol::NavdataPacket packet;
+    ardrone_protocol::NavdataStatus status = ardrone_protocol::NavdataStatus::kOk;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       status = link_.onNavdataDatagram(buffer.data(), size, monoNow(), packet);
     }
-    if (status != NavdataStatus::kOk)
+    if (status != ardrone_protocol::NavdataStatus::kOk)
     {
       ROS_WARN_THROTTLE_NAMED(5.0, "navdata", "dropped a %zu-byte navdata datagram: %s", size, toString(status));
       continue;
@@ -223,7 +223,7 @@ void DriverRos::navdataLoop()
   }
 }
 
-void DriverRos::publishNavdata(const NavdataPacket& p, const ros::Time& stamp)
+void DriverRos::publishNavdata(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp)
 {
   navdata_pub_.publish(boost::make_shared<ardrone_msgs::Navdata>(toNavdataMsg(p, stamp, params_.base_frame_id)));
   auto imu = boost::make_shared<sensor_msgs::Imu>();
@@ -265,7 +265,7 @@ void DriverRos::publishNavdata(const NavdataPacket& p, const ros::Time& stamp)
     {
       battery_.voltage = static_cast<float>(p.raw_measures->vbat_raw_mv * 1e-3);
     }
-    battery_.low = p.hasState(kStateVbatLow);
+    battery_.low = p.hasState(ardrone_protocol::kStateVbatLow);
   }
 }
 
@@ -283,7 +283,7 @@ void DriverRos::atLoop()
       out = link_.tick(monoNow());
       events = link_.takeEvents();
     }
-    for (const std::string& d : packDatagrams(out.commands))
+    for (const std::string& d : ardrone_protocol::packDatagrams(out.commands))
     {
       if (at_socket_.sendTo(at_ep_, reinterpret_cast<const uint8_t*>(d.data()), d.size()))
       {
@@ -295,7 +295,8 @@ void DriverRos::atLoop()
         ROS_WARN_THROTTLE_NAMED(5.0, "link", "AT send failed: %s", at_socket_.lastError().c_str());
       }
     }
-    if (out.send_navdata_trigger && !navdata_socket_.sendTo(navdata_ep_, kNavdataTrigger, sizeof(kNavdataTrigger)))
+    if (out.send_navdata_trigger && !navdata_socket_.sendTo(navdata_ep_, ardrone_protocol::kNavdataTrigger,
+                                                            sizeof(ardrone_protocol::kNavdataTrigger)))
     {
       ROS_WARN_THROTTLE_NAMED(5.0, "link", "navdata trigger failed: %s", navdata_socket_.lastError().c_str());
     }
@@ -344,12 +345,12 @@ void DriverRos::logEvents(const std::vector<LinkEvent>& events)
   }
 }
 
-void DriverRos::copyVideoCounters(const PaveParser& parser, const VideoDecoder& decoder)
+void DriverRos::copyVideoCounters(const ardrone_protocol::PaveParser& parser, const VideoDecoder& decoder)
 {
   std::lock_guard<std::mutex> lock(video_mutex_);
   for (size_t i = 0; i < video_.pave_errors.size(); ++i)
   {
-    video_.pave_errors[i] = parser.errorCount(static_cast<PaveError>(i));
+    video_.pave_errors[i] = parser.errorCount(static_cast<ardrone_protocol::PaveError>(i));
   }
   for (size_t i = 0; i < video_.decode.size(); ++i)
   {
@@ -360,11 +361,11 @@ void DriverRos::copyVideoCounters(const PaveParser& parser, const VideoDecoder& 
 
 void DriverRos::videoTcpLoop()
 {
-  PaveParser::Params pave_params;
+  ardrone_protocol::PaveParser::Params pave_params;
   pave_params.max_payload_bytes = static_cast<size_t>(params_.video_max_payload_bytes);
-  PaveParser parser(pave_params);
+  ardrone_protocol::PaveParser parser(pave_params);
   VideoDecoder decoder;
-  TcpClient tcp;
+  ardrone_protocol::TcpClient tcp;
   std::vector<uint8_t> buffer(1 << 16);
   double last_attempt = -1e9;
   double last_data = 0.0;
@@ -409,8 +410,8 @@ void DriverRos::videoTcpLoop()
       continue;
     }
     size_t size = 0;
-    const IoResult r = tcp.receive(buffer.data(), buffer.size(), size, 0.05);
-    if (r == IoResult::kData)
+    const ardrone_protocol::IoResult r = tcp.receive(buffer.data(), buffer.size(), size, 0.05);
+    if (r == ardrone_protocol::IoResult::kData)
     {
       const ros::Time arrival = ros::Time::now();
       last_data = monoNow();
@@ -419,14 +420,14 @@ void DriverRos::videoTcpLoop()
         std::lock_guard<std::mutex> lock(video_mutex_);
         video_.bytes += size;
       }
-      PaveFrame frame;
+      ardrone_protocol::PaveFrame frame;
       while (parser.next(frame))
       {
         handleFrame(frame, decoder);
       }
       copyVideoCounters(parser, decoder);
     }
-    else if (r == IoResult::kTimeout)
+    else if (r == ardrone_protocol::IoResult::kTimeout)
     {
       if (monoNow() - last_data > params_.video_timeout_s)
       {
@@ -436,8 +437,9 @@ void DriverRos::videoTcpLoop()
     }
     else
     {
-      ROS_WARN_THROTTLE_NAMED(5.0, "video", "video connection %s: reconnecting",
-                              r == IoResult::kClosed ? "closed by the drone" : tcp.lastError().c_str());
+      ROS_WARN_THROTTLE_NAMED(
+          5.0, "video", "video connection %s: reconnecting",
+          r == ardrone_protocol::IoResult::kClosed ? "closed by the drone" : tcp.lastError().c_str());
       tcp.close();
     }
   }
@@ -445,11 +447,11 @@ void DriverRos::videoTcpLoop()
 
 void DriverRos::videoUdpLoop()
 {
-  PaveParser::Params pave_params;
+  ardrone_protocol::PaveParser::Params pave_params;
   pave_params.max_payload_bytes = static_cast<size_t>(params_.video_max_payload_bytes);
-  PaveParser parser(pave_params);
+  ardrone_protocol::PaveParser parser(pave_params);
   VideoDecoder decoder;
-  UdpSocket udp;
+  ardrone_protocol::UdpSocket udp;
   udp.bind(params_.local_ip, static_cast<uint16_t>(params_.video_local_port));
   std::vector<uint8_t> buffer(1 << 16);
   double last_wakeup = -1e9;
@@ -460,12 +462,12 @@ void DriverRos::videoUdpLoop()
     if (now - last_data > 1.0 && now - last_wakeup >= 1.0)
     {
       // The SDK re-sends the wake-up byte whenever a read times out (1 s).
-      udp.sendTo(video_ep_, &kVideoWakeup, 1);
+      udp.sendTo(video_ep_, &ardrone_protocol::kVideoWakeup, 1);
       last_wakeup = now;
     }
     size_t size = 0;
-    Endpoint from;
-    if (udp.receive(buffer.data(), buffer.size(), size, from, 0.1) != IoResult::kData)
+    ardrone_protocol::Endpoint from;
+    if (udp.receive(buffer.data(), buffer.size(), size, from, 0.1) != ardrone_protocol::IoResult::kData)
     {
       continue;
     }
@@ -484,7 +486,7 @@ void DriverRos::videoUdpLoop()
     if (size >= 4 && std::equal(buffer.begin(), buffer.begin() + 4, "PaVE"))
     {
       parser.feed(buffer.data(), size, ros::Time::now().toSec());
-      PaveFrame frame;
+      ardrone_protocol::PaveFrame frame;
       while (parser.next(frame))
       {
         handleFrame(frame, decoder);
@@ -494,7 +496,7 @@ void DriverRos::videoUdpLoop()
   }
 }
 
-void DriverRos::handleFrame(const PaveFrame& frame, VideoDecoder& decoder)
+void DriverRos::handleFrame(const ardrone_protocol::PaveFrame& frame, VideoDecoder& decoder)
 {
   DecodedImage image;
   const VideoDecodeStatus status = decoder.decode(frame, image);
@@ -566,7 +568,7 @@ void DriverRos::controlLoop()
       }
     }
     config_dump_wanted_ = false;
-    TcpClient tcp;
+    ardrone_protocol::TcpClient tcp;
     if (!tcp.connect(control_ep_, 1.0))
     {
       ROS_WARN_NAMED("config", "cannot read the drone configuration on TCP %s: %s", control_ep_.toString().c_str(),
@@ -583,18 +585,18 @@ void DriverRos::controlLoop()
     while (running_ && monoNow() < deadline && dump.find('\0') == std::string::npos && dump.size() < (1u << 16))
     {
       size_t size = 0;
-      const IoResult r = tcp.receive(buffer.data(), buffer.size(), size, 0.1);
-      if (r == IoResult::kData)
+      const ardrone_protocol::IoResult r = tcp.receive(buffer.data(), buffer.size(), size, 0.1);
+      if (r == ardrone_protocol::IoResult::kData)
       {
         dump.append(reinterpret_cast<const char*>(buffer.data()), size);
       }
-      else if (r != IoResult::kTimeout)
+      else if (r != ardrone_protocol::IoResult::kTimeout)
       {
         break;
       }
     }
-    const std::string firmware = findConfigValue(dump, "general:num_version_soft");
-    const std::string name = findConfigValue(dump, "general:ardrone_name");
+    const std::string firmware = ardrone_protocol::findConfigValue(dump, "general:num_version_soft");
+    const std::string name = ardrone_protocol::findConfigValue(dump, "general:ardrone_name");
     if (firmware.empty())
     {
       ROS_WARN_NAMED("config", "the configuration dump (%zu bytes) holds no general:num_version_soft", dump.size());
@@ -618,7 +620,7 @@ void DriverRos::controlLoop()
 
 void DriverRos::cmdVelCallback(const geometry_msgs::TwistConstPtr& msg)
 {
-  VelocityCommand c;
+  ardrone_protocol::VelocityCommand c;
   c.linear_x = msg->linear.x;
   c.linear_y = msg->linear.y;
   c.linear_z = msg->linear.z;
@@ -692,7 +694,7 @@ bool DriverRos::setLedAnimationService(ardrone_msgs::LedAnim::Request& req, ardr
     return true;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  link_.setLedAnimation(ledServiceTypeToAnimation(req.type), req.freq, req.duration);
+  link_.setLedAnimation(ardrone_protocol::ledServiceTypeToAnimation(req.type), req.freq, req.duration);
   res.result = true;
   return true;
 }
@@ -758,7 +760,7 @@ void DriverRos::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat)
   {
     if (link_.lastDroneState() & (1u << b))
     {
-      flags += (flags.empty() ? "" : " ") + std::string(stateBitName(b));
+      flags += (flags.empty() ? "" : " ") + std::string(ardrone_protocol::stateBitName(b));
     }
   }
   stat.add("drone state", flags);
@@ -766,7 +768,7 @@ void DriverRos::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat)
 
 void DriverRos::diagnoseNavdata(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
-  NavdataStats s;
+  ardrone_protocol::NavdataStats s;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     s = link_.navdataStats();
@@ -786,11 +788,12 @@ void DriverRos::diagnoseNavdata(diagnostic_updater::DiagnosticStatusWrapper& sta
   stat.add("accepted", s.accepted());
   for (size_t i = 1; i < s.packets.size(); ++i)
   {
-    stat.add(std::string("dropped: ") + toString(static_cast<NavdataStatus>(i)), s.packets[i]);
+    stat.add(std::string("dropped: ") + toString(static_cast<ardrone_protocol::NavdataStatus>(i)), s.packets[i]);
   }
   for (size_t i = 0; i < s.block_issues.size(); ++i)
   {
-    stat.add(std::string("skipped: ") + toString(static_cast<NavdataBlockIssue>(i)), s.block_issues[i]);
+    stat.add(std::string("skipped: ") + toString(static_cast<ardrone_protocol::NavdataBlockIssue>(i)),
+             s.block_issues[i]);
   }
 }
 
@@ -843,7 +846,7 @@ void DriverRos::diagnoseVideo(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("images before the channel ACK (dropped)", v.unlabelled);
   for (size_t i = 0; i < v.pave_errors.size(); ++i)
   {
-    stat.add(std::string("PaVE: ") + toString(static_cast<PaveError>(i)), v.pave_errors[i]);
+    stat.add(std::string("PaVE: ") + toString(static_cast<ardrone_protocol::PaveError>(i)), v.pave_errors[i]);
   }
   for (size_t i = 0; i < v.decode.size(); ++i)
   {

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "ardrone_driver/at_commands.h"
+#include "ardrone_protocol/at_commands.h"
 
 namespace ardrone_driver
 {
@@ -153,7 +153,7 @@ private:
 std::string randomConfigId()
 {
   std::random_device rd;
-  return toConfigId(static_cast<uint32_t>(rd()));
+  return ardrone_protocol::toConfigId(static_cast<uint32_t>(rd()));
 }
 
 bool readVector(XmlRpc::XmlRpcValue& v, double* out, int n)

@@ -41,11 +41,11 @@
 #include <thread>
 #include <vector>
 
-#include "ardrone_driver/at_commands.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/navdata.h"
-#include "ardrone_driver/net.h"
-#include "ardrone_driver/pave.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/navdata.h"
+#include "ardrone_protocol/net.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -113,7 +113,7 @@ int acceptWithin(int listen_fd, double timeout_s)
 // Received AT command with its arrival time.
 struct SeenCommand
 {
-  AtCommand cmd;
+  ardrone_protocol::AtCommand cmd;
   double time;
 };
 
@@ -139,9 +139,9 @@ public:
     control_listen_ = listenTcp(config_.control_port);
     std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/pave.bin", std::ios::binary);
     const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    PaveParser parser;
+    ardrone_protocol::PaveParser parser;
     parser.feed(d.data(), d.size());
-    PaveFrame f;
+    ardrone_protocol::PaveFrame f;
     while (parser.next(f))
     {
       frames_.push_back(f);
@@ -178,7 +178,8 @@ public:
   void reboot()
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    state_ = kStateNavdataBootstrap | kStateComWatchdog | kStateVideo | kStateVision;
+    state_ = ardrone_protocol::kStateNavdataBootstrap | ardrone_protocol::kStateComWatchdog |
+             ardrone_protocol::kStateVideo | ardrone_protocol::kStateVision;
     sequence_ = 0;
   }
 
@@ -224,7 +225,7 @@ public:
     std::lock_guard<std::mutex> lock(mutex_);
     return have_driver_;
   }
-  Endpoint driverNavdata()
+  ardrone_protocol::Endpoint driverNavdata()
   {
     std::lock_guard<std::mutex> lock(mutex_);
     return driver_;
@@ -266,25 +267,25 @@ public:
   // A valid packet marked battery 13 %, from some other address.
   static std::vector<uint8_t> foreignPacket(uint32_t seq)
   {
-    NavdataPacket p;
+    ardrone_protocol::NavdataPacket p;
     p.sequence = seq;
-    p.demo = NavdataDemo{};
+    p.demo = ardrone_protocol::NavdataDemo{};
     p.demo->battery_percent = 13;
-    return encodeNavdata(p);
+    return ardrone_protocol::encodeNavdata(p);
   }
 
   // AR.Drone 1.0 has no magnetometer, barometer or wind blocks.
-  static NavdataPacket fullPacket(uint32_t state, uint32_t seq, int model)
+  static ardrone_protocol::NavdataPacket fullPacket(uint32_t state, uint32_t seq, int model)
   {
-    NavdataPacket p;
+    ardrone_protocol::NavdataPacket p;
     p.state = state;
     p.sequence = seq;
-    if (state & kStateNavdataBootstrap)
+    if (state & ardrone_protocol::kStateNavdataBootstrap)
     {
       return p;
     }
-    p.demo = NavdataDemo{};
-    p.demo->ctrl_state = static_cast<uint32_t>(kCtrlHovering) << 16;
+    p.demo = ardrone_protocol::NavdataDemo{};
+    p.demo->ctrl_state = static_cast<uint32_t>(ardrone_protocol::kCtrlHovering) << 16;
     p.demo->battery_percent = 73;
     p.demo->theta_mdeg = 1000.0f;  // 1 deg nose up
     p.demo->phi_mdeg = -2000.0f;   // 2 deg left wing down
@@ -293,20 +294,20 @@ public:
     p.demo->vx_mm_s = 500.0f;
     p.demo->vy_mm_s = -250.0f;  // to the left
     p.demo->vz_mm_s = 100.0f;   // down
-    p.time = NavdataTime{droneTimeRaw(100.0 + seq * 0.005)};
-    p.raw_measures = NavdataRawMeasures{};
+    p.time = ardrone_protocol::NavdataTime{ardrone_protocol::droneTimeRaw(100.0 + seq * 0.005)};
+    p.raw_measures = ardrone_protocol::NavdataRawMeasures{};
     p.raw_measures->vbat_raw_mv = 12000;
     p.raw_measures->alt_temp_raw_mm = 800;
-    p.phys_measures = NavdataPhysMeasures{};
+    p.phys_measures = ardrone_protocol::NavdataPhysMeasures{};
     p.phys_measures->phys_accs_mg = {0.0f, 0.0f, -1000.0f};
     p.phys_measures->phys_gyros_deg_s = {10.0f, 0.0f, -20.0f};
-    p.altitude = NavdataAltitude{};
+    p.altitude = ardrone_protocol::NavdataAltitude{};
     p.altitude->altitude_raw_mm = 805;
     if (model == 2)
     {
-      p.magneto = NavdataMagneto{};
+      p.magneto = ardrone_protocol::NavdataMagneto{};
       p.magneto->magneto_raw_mg = {200.0f, 100.0f, -300.0f};
-      p.pressure_raw = NavdataPressureRaw{};
+      p.pressure_raw = ardrone_protocol::NavdataPressureRaw{};
       p.pressure_raw->pressure_pa = 101325;
     }
     return p;
@@ -320,9 +321,9 @@ private:
     while (running_)
     {
       size_t size = 0;
-      Endpoint from;
-      if (navdata_.receive(buf.data(), buf.size(), size, from, 0.002) == IoResult::kData && size == 4 &&
-          std::equal(buf.begin(), buf.begin() + 4, kNavdataTrigger))
+      ardrone_protocol::Endpoint from;
+      if (navdata_.receive(buf.data(), buf.size(), size, from, 0.002) == ardrone_protocol::IoResult::kData &&
+          size == 4 && std::equal(buf.begin(), buf.begin() + 4, ardrone_protocol::kNavdataTrigger))
       {
         std::lock_guard<std::mutex> lock(mutex_);
         ++triggers_;
@@ -339,7 +340,7 @@ private:
         next = wallNow();
       }
       std::vector<uint8_t> packet;
-      Endpoint to;
+      ardrone_protocol::Endpoint to;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!have_driver_ || !send_navdata)
@@ -347,7 +348,7 @@ private:
           continue;
         }
         ++sequence_;
-        packet = encodeNavdata(fullPacket(state_, sequence_, config_.model));
+        packet = ardrone_protocol::encodeNavdata(fullPacket(state_, sequence_, config_.model));
         send_times_[sequence_] = wallNow();
         to = driver_;
       }
@@ -361,45 +362,45 @@ private:
     while (running_)
     {
       size_t size = 0;
-      Endpoint from;
-      if (at_.receive(buf.data(), buf.size(), size, from, 0.02) != IoResult::kData)
+      ardrone_protocol::Endpoint from;
+      if (at_.receive(buf.data(), buf.size(), size, from, 0.02) != ardrone_protocol::IoResult::kData)
       {
         continue;
       }
       const double t = wallNow();
       std::lock_guard<std::mutex> lock(mutex_);
       ++datagrams_;
-      const std::vector<AtCommand> cmds = parser_.parse(buf.data(), size);
+      const std::vector<ardrone_protocol::AtCommand> cmds = parser_.parse(buf.data(), size);
       bool ref = false;
       bool pcmd = false;
-      for (const AtCommand& c : cmds)
+      for (const ardrone_protocol::AtCommand& c : cmds)
       {
         seen_.push_back({c, t});
         ref = ref || c.name == "REF";
         pcmd = pcmd || c.name == "PCMD";
-        state_ &= ~kStateComWatchdog;
+        state_ &= ~ardrone_protocol::kStateComWatchdog;
         std::string key;
         std::string value;
         int mode = 0;
-        if (decodeConfig(c, key, value))
+        if (ardrone_protocol::decodeConfig(c, key, value))
         {
           configs_.emplace_back(key, value);
-          state_ |= kStateCommandAck;
+          state_ |= ardrone_protocol::kStateCommandAck;
           if (key == "general:navdata_demo")
           {
-            state_ &= ~kStateNavdataBootstrap;
+            state_ &= ~ardrone_protocol::kStateNavdataBootstrap;
           }
         }
-        else if (decodeCtrl(c, mode) && mode == kCtrlAck)
+        else if (ardrone_protocol::decodeCtrl(c, mode) && mode == ardrone_protocol::kCtrlAck)
         {
-          state_ &= ~kStateCommandAck;
+          state_ &= ~ardrone_protocol::kStateCommandAck;
         }
-        else if (decodeCtrl(c, mode) && mode == kCtrlConfigGet)
+        else if (ardrone_protocol::decodeCtrl(c, mode) && mode == ardrone_protocol::kCtrlConfigGet)
         {
           dump_requested_ = true;
         }
       }
-      if (!ref || !pcmd || size > kMaxAtDatagramBytes)
+      if (!ref || !pcmd || size > ardrone_protocol::kMaxAtDatagramBytes)
       {
         keepalive_ok_ = false;
       }
@@ -420,9 +421,10 @@ private:
       size_t i = 0;
       while (running_)
       {
-        PaveHeader h = frames_[i].header;
+        ardrone_protocol::PaveHeader h = frames_[i].header;
         h.frame_number = frame_number++;
-        const std::vector<uint8_t> wire = encodePaveFrame(h, frames_[i].payload.data(), frames_[i].payload.size());
+        const std::vector<uint8_t> wire =
+            ardrone_protocol::encodePaveFrame(h, frames_[i].payload.data(), frames_[i].payload.size());
         {
           std::lock_guard<std::mutex> lock(mutex_);
           if (first_video_send_ == 0.0)
@@ -452,16 +454,16 @@ private:
   void videoUdpLoop()
   {
     std::vector<uint8_t> buf(2048);
-    Endpoint client;
+    ardrone_protocol::Endpoint client;
     bool have_client = false;
     double next = 0.0;
     const std::vector<uint8_t> uvlc(1000, 0x5A);
     while (running_)
     {
       size_t size = 0;
-      Endpoint from;
-      if (video_udp_.receive(buf.data(), buf.size(), size, from, 0.01) == IoResult::kData && size == 1 &&
-          buf[0] == kVideoWakeup)
+      ardrone_protocol::Endpoint from;
+      if (video_udp_.receive(buf.data(), buf.size(), size, from, 0.01) == ardrone_protocol::IoResult::kData &&
+          size == 1 && buf[0] == ardrone_protocol::kVideoWakeup)
       {
         ++wakeups_;
         client = from;
@@ -503,12 +505,12 @@ private:
   }
 
   PeerConfig config_;
-  UdpSocket navdata_;
-  UdpSocket at_;
-  UdpSocket video_udp_;
+  ardrone_protocol::UdpSocket navdata_;
+  ardrone_protocol::UdpSocket at_;
+  ardrone_protocol::UdpSocket video_udp_;
   int video_listen_ = -1;
   int control_listen_ = -1;
-  std::vector<PaveFrame> frames_;
+  std::vector<ardrone_protocol::PaveFrame> frames_;
   std::vector<std::thread> threads_;
   std::atomic<bool> running_{true};
   std::atomic<int> video_connections_{0};
@@ -517,11 +519,12 @@ private:
   std::atomic<bool> dump_sent_{false};
 
   std::mutex mutex_;
-  AtParser parser_;
-  uint32_t state_ = kStateNavdataBootstrap | kStateComWatchdog | kStateVideo | kStateVision;
+  ardrone_protocol::AtParser parser_;
+  uint32_t state_ = ardrone_protocol::kStateNavdataBootstrap | ardrone_protocol::kStateComWatchdog |
+                    ardrone_protocol::kStateVideo | ardrone_protocol::kStateVision;
   uint32_t sequence_ = 0;
   bool have_driver_ = false;
-  Endpoint driver_;
+  ardrone_protocol::Endpoint driver_;
   int triggers_ = 0;
   int datagrams_ = 0;
   bool keepalive_ok_ = true;
@@ -623,10 +626,10 @@ int lastLinkLevel(std::string* message = nullptr, std::map<std::string, std::str
   return -1;
 }
 
-std::string pcmdArgs(const AtCommand& c)
+std::string pcmdArgs(const ardrone_protocol::AtCommand& c)
 {
   std::string s;
-  for (const AtArgument& a : c.args)
+  for (const ardrone_protocol::AtArgument& a : c.args)
   {
     s += (s.empty() ? "" : ",") + a.text;
   }
@@ -848,7 +851,7 @@ TEST(Driver, D_CmdVelToPcmdHoverAndCommands)
   ASSERT_FALSE(hovering.empty());
   EXPECT_EQ(pcmdArgs(hovering.back().cmd), "0,0,0,0,0");
 
-  // Take off, land, emergency toggle: the REF words of ardrone_protocol.md 2.2.
+  // Take off, land, emergency toggle: the REF words of docs/PROTOCOL.md §2.2.
   ros::Publisher takeoff = g_nh->advertise<std_msgs::Empty>("ardrone/takeoff", 1, true);
   ros::Publisher land = g_nh->advertise<std_msgs::Empty>("ardrone/land", 1, true);
   ros::Publisher reset = g_nh->advertise<std_msgs::Empty>("ardrone/reset", 1, true);
@@ -931,11 +934,11 @@ TEST(Driver, E_ServicesOnTheWire)
 TEST(Driver, F_ForeignSourcesIgnored)
 {
   // The same packets from another port and from another address: never published.
-  UdpSocket other_port;
+  ardrone_protocol::UdpSocket other_port;
   other_port.bind("127.0.0.1", 0);
-  UdpSocket other_addr;
+  ardrone_protocol::UdpSocket other_addr;
   other_addr.bind("127.0.0.2", PeerConfig{}.navdata_port);
-  const Endpoint driver = g_peer->driverNavdata();
+  const ardrone_protocol::Endpoint driver = g_peer->driverNavdata();
   g_navdata.clear();
   for (int i = 0; i < 50; ++i)
   {
@@ -1016,7 +1019,7 @@ TEST(Driver, G_LinkLostDiagnosticsAndReconnect)
   bool moved = false;
   for (const SeenCommand& s : g_peer->commands("PCMD", fresh))
   {
-    moved = moved || pcmdArgs(s.cmd) == "1,0," + std::to_string(floatAsInt32(-0.3f)) + ",0,0";
+    moved = moved || pcmdArgs(s.cmd) == "1,0," + std::to_string(ardrone_protocol::floatAsInt32(-0.3f)) + ",0,0";
   }
   EXPECT_TRUE(moved);
   // The video stream was reconnected and images flow again.
@@ -1067,7 +1070,7 @@ TEST(Model1, NavdataAndConfiguration)
   g_navdata.clear();
   ASSERT_TRUE(waitFor([] { return g_navdata.size() >= 20; }, 10.0));
   EXPECT_FLOAT_EQ(g_navdata.last()->battery_percent, 73.0f);
-  EXPECT_EQ(g_navdata.last()->options_present & (1u << kTagMagneto), 0u);
+  EXPECT_EQ(g_navdata.last()->options_present & (1u << ardrone_protocol::kTagMagneto), 0u);
   EXPECT_EQ(g_mag.size(), 0u);  // no magnetometer on 1.0: /ardrone/mag is not published
   ASSERT_TRUE(waitFor([] { return lastLinkLevel() == diagnostic_msgs::DiagnosticStatus::OK; }, 10.0));
 }

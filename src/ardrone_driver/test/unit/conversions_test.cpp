@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/navdata.h"
 #include "ardrone_driver/ros/conversions.h"
+#include "ardrone_protocol/navdata.h"
 
 namespace ardrone_driver
 {
@@ -15,18 +15,18 @@ namespace
 {
 constexpr double kDeg = M_PI / 180.0;
 
-NavdataPacket capture()
+ardrone_protocol::NavdataPacket capture()
 {
   std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/navdata.bin", std::ios::binary);
   const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  NavdataPacket p;
-  EXPECT_EQ(decodeNavdata(d.data(), d.size(), p), NavdataStatus::kOk);
+  ardrone_protocol::NavdataPacket p;
+  EXPECT_EQ(ardrone_protocol::decodeNavdata(d.data(), d.size(), p), ardrone_protocol::NavdataStatus::kOk);
   return p;
 }
 
 TEST(Conversions, NavdataInSiAndRep103)
 {
-  const NavdataPacket p = capture();
+  const ardrone_protocol::NavdataPacket p = capture();
   const ardrone_msgs::Navdata m = toNavdataMsg(p, ros::Time(100, 5), "base_link");
   EXPECT_EQ(m.header.stamp, ros::Time(100, 5));
   EXPECT_EQ(m.header.frame_id, "base_link");
@@ -80,8 +80,8 @@ TEST(Conversions, NavdataInSiAndRep103)
 
 TEST(Conversions, TagsAreNormalisedAndInMetres)
 {
-  NavdataPacket p;
-  p.vision_detect = NavdataVisionDetect{};
+  ardrone_protocol::NavdataPacket p;
+  p.vision_detect = ardrone_protocol::NavdataVisionDetect{};
   p.vision_detect->nb_detected = 7;  // more than the 4 slots: clamped
   p.vision_detect->xc = {500, 250, 0, 1000};
   p.vision_detect->dist_cm = {150, 0, 0, 0};
@@ -97,7 +97,7 @@ TEST(Conversions, TagsAreNormalisedAndInMetres)
 
 TEST(Conversions, ImuOrientationAgreesWithTheMeasuredGravity)
 {
-  const NavdataPacket p = capture();
+  const ardrone_protocol::NavdataPacket p = capture();
   sensor_msgs::Imu imu;
   ASSERT_TRUE(toImuMsg(p, ros::Time(1), "base_link", {0.01, 0.02, 0.1}, {0.01, 0.01, 0.01}, {0.5, 0.5, 0.5}, imu));
   const double x = imu.orientation.x, y = imu.orientation.y, z = imu.orientation.z, w = imu.orientation.w;
@@ -115,13 +115,14 @@ TEST(Conversions, ImuOrientationAgreesWithTheMeasuredGravity)
   EXPECT_DOUBLE_EQ(imu.linear_acceleration_covariance[0], 0.25);
   EXPECT_NEAR(imu.angular_velocity.x, -0.11236488 * kDeg, 1e-9);
 
-  NavdataPacket demo_only;
+  ardrone_protocol::NavdataPacket demo_only;
   demo_only.demo = p.demo;
   ASSERT_TRUE(
       toImuMsg(demo_only, ros::Time(1), "base_link", {0.01, 0.01, 0.1}, {0.01, 0.01, 0.01}, {0.5, 0.5, 0.5}, imu));
   EXPECT_EQ(imu.angular_velocity_covariance[0], -1.0);  // "not provided"
   EXPECT_EQ(imu.linear_acceleration_covariance[0], -1.0);
-  EXPECT_FALSE(toImuMsg(NavdataPacket{}, ros::Time(1), "base_link", {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, imu));
+  EXPECT_FALSE(
+      toImuMsg(ardrone_protocol::NavdataPacket{}, ros::Time(1), "base_link", {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, imu));
 }
 
 TEST(Conversions, QuaternionFromRpy)
@@ -138,7 +139,7 @@ TEST(Conversions, QuaternionFromRpy)
 
 TEST(Conversions, VelocityRangeMagneticFieldImage)
 {
-  const NavdataPacket p = capture();
+  const ardrone_protocol::NavdataPacket p = capture();
   geometry_msgs::TwistWithCovarianceStamped v;
   ASSERT_TRUE(toVelocityMsg(p, ros::Time(2), "base_link", {0.1, 0.2, 0.3}, v));
   EXPECT_NEAR(v.twist.twist.linear.y, 0.88179791e-3, 1e-10);
@@ -156,12 +157,12 @@ TEST(Conversions, VelocityRangeMagneticFieldImage)
   EXPECT_FLOAT_EQ(r.field_of_view, 0.45f);
   EXPECT_FLOAT_EQ(r.min_range, 0.2f);
   EXPECT_FLOAT_EQ(r.max_range, 6.0f);
-  NavdataPacket raw_only;
+  ardrone_protocol::NavdataPacket raw_only;
   raw_only.raw_measures = p.raw_measures;
   raw_only.raw_measures->alt_temp_raw_mm = 812;
   ASSERT_TRUE(toRangeMsg(raw_only, ros::Time(2), "sonar_link", 0.45, 0.2, 6.0, r));
   EXPECT_NEAR(r.range, 0.812, 1e-6);
-  EXPECT_FALSE(toRangeMsg(NavdataPacket{}, ros::Time(2), "sonar_link", 0.45, 0.2, 6.0, r));
+  EXPECT_FALSE(toRangeMsg(ardrone_protocol::NavdataPacket{}, ros::Time(2), "sonar_link", 0.45, 0.2, 6.0, r));
 
   sensor_msgs::MagneticField mf;
   ASSERT_TRUE(toMagneticFieldMsg(p, ros::Time(2), "base_link", mf));

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/at_commands.h"
 #include "ardrone_driver/config_handshake.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/navdata.h"
 
 namespace ardrone_driver
 {
@@ -32,11 +32,11 @@ TEST(ConfigHandshake, OneConfigInFlightWithAckAndClear)
   EXPECT_EQ(h.poll(0.03).action, Action::kNone);
   h.onNavdataState(0);  // not yet acknowledged
   EXPECT_EQ(h.poll(0.06).action, Action::kNone);
-  h.onNavdataState(kStateCommandAck);
+  h.onNavdataState(ardrone_protocol::kStateCommandAck);
   EXPECT_EQ(h.poll(0.09).action, Action::kSendAckCtrl);
   EXPECT_EQ(h.phase(), ConfigHandshake::Phase::kAwaitingAckClear);
   EXPECT_EQ(h.poll(0.12).action, Action::kNone);  // CTRL resent only every 50 ms
-  h.onNavdataState(kStateCommandAck);
+  h.onNavdataState(ardrone_protocol::kStateCommandAck);
   EXPECT_EQ(h.poll(0.15).action, Action::kSendAckCtrl);
   h.onNavdataState(0);
   // Bit 6 cleared: the first entry is done and the second goes out in the same tick.
@@ -55,7 +55,7 @@ TEST(ConfigHandshake, OneConfigInFlightWithAckAndClear)
 TEST(ConfigHandshake, ClearsAStaleAckBeforeSending)
 {
   ConfigHandshake h;
-  h.onNavdataState(kStateCommandAck);  // left over from someone else
+  h.onNavdataState(ardrone_protocol::kStateCommandAck);  // left over from someone else
   h.enqueue({"video:video_channel", "1", true});
   EXPECT_EQ(h.poll(0.0).action, Action::kSendAckCtrl);
   EXPECT_EQ(h.phase(), ConfigHandshake::Phase::kClearingStaleAck);
@@ -108,7 +108,7 @@ TEST(ConfigHandshake, AStuckAckBitDoesNotBlockTheQueue)
   int configs = 0;
   for (double t = 0.0; t < 5.0 && h.busy(); t += 0.03)
   {
-    h.onNavdataState(kStateCommandAck);
+    h.onNavdataState(ardrone_protocol::kStateCommandAck);
     if (h.poll(t).action == Action::kSendConfig)
     {
       ++configs;
@@ -139,10 +139,10 @@ TEST(ConfigHandshake, ValidatesParams)
 class FakeDrone
 {
 public:
-  uint32_t state = kStateNavdataBootstrap | kStateComWatchdog;
+  uint32_t state = ardrone_protocol::kStateNavdataBootstrap | ardrone_protocol::kStateComWatchdog;
   uint32_t sequence = 0;
   std::vector<std::pair<std::string, std::string>> configs;
-  std::vector<AtCommand> all;
+  std::vector<ardrone_protocol::AtCommand> all;
   bool config_in_flight = false;
   int overlapping_configs = 0;
   int configs_without_ids = 0;
@@ -150,9 +150,9 @@ public:
 
   void receive(const std::vector<std::string>& commands)
   {
-    for (const std::string& d : packDatagrams(commands))
+    for (const std::string& d : ardrone_protocol::packDatagrams(commands))
     {
-      for (const AtCommand& c : parser.parse(d))
+      for (const ardrone_protocol::AtCommand& c : parser.parse(d))
       {
         all.push_back(c);
         handle(c);
@@ -163,28 +163,29 @@ public:
 
   std::vector<uint8_t> navdata()
   {
-    NavdataPacket p;
+    ardrone_protocol::NavdataPacket p;
     p.state = state;
     p.sequence = ++sequence;
-    if ((state & kStateNavdataBootstrap) == 0)
+    if ((state & ardrone_protocol::kStateNavdataBootstrap) == 0)
     {
-      p.demo = NavdataDemo{};
+      p.demo = ardrone_protocol::NavdataDemo{};
       p.demo->battery_percent = 80;
     }
-    return encodeNavdata(p);
+    return ardrone_protocol::encodeNavdata(p);
   }
 
-  std::vector<AtCommand> named(const std::string& name) const
+  std::vector<ardrone_protocol::AtCommand> named(const std::string& name) const
   {
-    std::vector<AtCommand> out;
-    std::copy_if(all.begin(), all.end(), std::back_inserter(out), [&](const AtCommand& c) { return c.name == name; });
+    std::vector<ardrone_protocol::AtCommand> out;
+    std::copy_if(all.begin(), all.end(), std::back_inserter(out),
+                 [&](const ardrone_protocol::AtCommand& c) { return c.name == name; });
     return out;
   }
 
 private:
-  void handle(const AtCommand& c)
+  void handle(const ardrone_protocol::AtCommand& c)
   {
-    state &= ~kStateComWatchdog;
+    state &= ~ardrone_protocol::kStateComWatchdog;
     if (c.name == "CONFIG_IDS")
     {
       last_ids = c.args[0].text + "," + c.args[1].text + "," + c.args[2].text;
@@ -194,7 +195,7 @@ private:
     {
       std::string key;
       std::string value;
-      decodeConfig(c, key, value);
+      ardrone_protocol::decodeConfig(c, key, value);
       if (config_in_flight)
       {
         ++overlapping_configs;
@@ -206,20 +207,20 @@ private:
       ids_pending = false;
       configs.emplace_back(key, value);
       config_in_flight = true;
-      state |= kStateCommandAck;
+      state |= ardrone_protocol::kStateCommandAck;
       if (key == "general:navdata_demo")
       {
-        state &= ~kStateNavdataBootstrap;
+        state &= ~ardrone_protocol::kStateNavdataBootstrap;
       }
     }
     else if (c.name == "CTRL")
     {
-      state &= ~kStateCommandAck;
+      state &= ~ardrone_protocol::kStateCommandAck;
       config_in_flight = false;
     }
   }
 
-  AtParser parser;
+  ardrone_protocol::AtParser parser;
   bool ids_pending = false;
 };
 
@@ -242,8 +243,8 @@ protected:
       if (navdata)
       {
         const std::vector<uint8_t> d = drone.navdata();
-        NavdataPacket p;
-        ASSERT_EQ(link.onNavdataDatagram(d.data(), d.size(), now, p), NavdataStatus::kOk);
+        ardrone_protocol::NavdataPacket p;
+        ASSERT_EQ(link.onNavdataDatagram(d.data(), d.size(), now, p), ardrone_protocol::NavdataStatus::kOk);
       }
       if (now + 1e-9 >= next_tick)
       {
@@ -291,7 +292,8 @@ TEST_F(DroneLinkTest, BootstrapThenFullModeAndConfigurationInOrder)
   last = link.tick(0.0);
   drone.receive(last.commands);
   EXPECT_TRUE(last.send_navdata_trigger);
-  EXPECT_EQ(std::vector<uint8_t>(kNavdataTrigger, kNavdataTrigger + 4), (std::vector<uint8_t>{1, 0, 0, 0}));
+  EXPECT_EQ(std::vector<uint8_t>(ardrone_protocol::kNavdataTrigger, ardrone_protocol::kNavdataTrigger + 4),
+            (std::vector<uint8_t>{1, 0, 0, 0}));
   next_tick = 0.03;
   run(0.01);
   EXPECT_EQ(link.state(now), LinkState::kBootstrap);
@@ -316,7 +318,7 @@ TEST_F(DroneLinkTest, BootstrapThenFullModeAndConfigurationInOrder)
   EXPECT_EQ(link.handshake().failedCount(), 0u);
   // The AT sequence numbers strictly increase from 1 across every command sent.
   uint32_t seq = 0;
-  for (const AtCommand& c : drone.all)
+  for (const ardrone_protocol::AtCommand& c : drone.all)
   {
     EXPECT_EQ(c.sequence, seq + 1);
     seq = c.sequence;
@@ -337,10 +339,10 @@ TEST_F(DroneLinkTest, KeepAliveEveryTickAndComWatchdogWhenFlagged)
   EXPECT_GE(refs, 66u);  // 2 s at one tick per 30 ms
   // COMWDG only while the drone flagged its watchdog outside bootstrap: none so far.
   EXPECT_EQ(drone.named("COMWDG").size(), 0u);
-  drone.state |= kStateComWatchdog;
+  drone.state |= ardrone_protocol::kStateComWatchdog;
   run(2.1);
   EXPECT_GE(drone.named("COMWDG").size(), 1u);
-  drone.state &= ~kStateComWatchdog;
+  drone.state &= ~ardrone_protocol::kStateComWatchdog;
   const size_t before = drone.named("COMWDG").size();
   run(2.3);
   EXPECT_LE(drone.named("COMWDG").size(), before + 1);
@@ -350,7 +352,7 @@ TEST_F(DroneLinkTest, CmdVelToPcmdAndHoverOnTimeout)
 {
   run(2.0);
   EXPECT_EQ(lastPcmd(), "0,0,0,0,0\r");
-  VelocityCommand c;
+  ardrone_protocol::VelocityCommand c;
   c.linear_x = 0.5;
   ASSERT_TRUE(link.setVelocity(c, now));
   run(now + 0.031);
@@ -371,7 +373,7 @@ TEST_F(DroneLinkTest, LinkLossHoversRetriggersAndWaitsForAFreshCommand)
 {
   run(2.0);
   link.takeEvents();
-  VelocityCommand c;
+  ardrone_protocol::VelocityCommand c;
   c.linear_y = -0.5;
   ASSERT_TRUE(link.setVelocity(c, now));
   triggers = 0;
@@ -409,14 +411,14 @@ TEST_F(DroneLinkTest, TakeoffLandAndEmergencyToggle)
   link.toggleEmergency(now);
   run(now + 0.2);
   EXPECT_EQ(lastRef(), "290717952\r");  // held until the emergency bit flips
-  drone.state |= kStateEmergency;
+  drone.state |= ardrone_protocol::kStateEmergency;
   run(now + 0.031);
   EXPECT_EQ(lastRef(), "290717696\r");
   // In emergency, START is forced back to 0: no re-take-off after the recovery.
   link.takeoff();
   run(now + 0.031);
   EXPECT_EQ(lastRef(), "290717696\r");
-  drone.state &= ~kStateEmergency;
+  drone.state &= ~ardrone_protocol::kStateEmergency;
   run(now + 0.031);
   // Without a flip the SELECT bit is released after emergency_toggle_timeout_s.
   link.toggleEmergency(now);
@@ -442,15 +444,15 @@ TEST_F(DroneLinkTest, CameraFlightAnimationTrimAndLeds)
   EXPECT_EQ(drone.configs.back(), (std::pair<std::string, std::string>{"control:flight_anim", "16,15"}));
   EXPECT_TRUE(link.flatTrim());
   EXPECT_FALSE(link.calibrateMagnetometer());  // only in flight
-  link.setLedAnimation(ledServiceTypeToAnimation(11), 2.0f, 3);
+  link.setLedAnimation(ardrone_protocol::ledServiceTypeToAnimation(11), 2.0f, 3);
   run(now + 0.031);
   ASSERT_EQ(drone.named("FTRIM").size(), 1u);
-  const std::vector<AtCommand> leds = drone.named("LED");
+  const std::vector<ardrone_protocol::AtCommand> leds = drone.named("LED");
   ASSERT_EQ(leds.size(), 1u);
   EXPECT_EQ(leds[0].args[0].text, "18");
   EXPECT_EQ(leds[0].args[1].text, "1073741824");
   EXPECT_EQ(leds[0].args[2].text, "3");
-  drone.state |= kStateFlying;
+  drone.state |= ardrone_protocol::kStateFlying;
   run(now + 0.031);
   EXPECT_FALSE(link.flatTrim());
   EXPECT_TRUE(link.calibrateMagnetometer());
@@ -462,9 +464,9 @@ TEST_F(DroneLinkTest, DroneRestartResendsTheConfiguration)
 {
   run(3.0);
   const size_t n = drone.configs.size();
-  drone.state |= kStateNavdataBootstrap;  // the drone rebooted
+  drone.state |= ardrone_protocol::kStateNavdataBootstrap;  // the drone rebooted
   drone.sequence = 0;
-  drone.state |= kStateComWatchdog;
+  drone.state |= ardrone_protocol::kStateComWatchdog;
   run(6.0);
   EXPECT_TRUE(hasEvent(link.takeEvents(), LinkEvent::Type::kDroneRestarted));
   ASSERT_EQ(drone.configs.size(), 2 * n);

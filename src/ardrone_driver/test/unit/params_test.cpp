@@ -347,12 +347,12 @@ TEST(ConfigDump, FindsKeysInTheControlPortText)
       "control:euler_angle_max = 2.0943952e-01\n"
       "general:num_version_soft_extra = x\n";
   const std::string with_nul = dump + std::string(1, '\0') + "general:after = nul\n";
-  EXPECT_EQ(findConfigValue(with_nul, "general:num_version_soft"), "2.4.8");
-  EXPECT_EQ(findConfigValue(with_nul, "general:ardrone_name"), "My ARDrone");
-  EXPECT_EQ(findConfigValue(with_nul, "control:euler_angle_max"), "2.0943952e-01");
-  EXPECT_EQ(findConfigValue(with_nul, "general:after"), "");  // past the terminating NUL
-  EXPECT_EQ(findConfigValue(with_nul, "general:num_version"), "");
-  EXPECT_EQ(findConfigValue("= broken\n=\n", "general:x"), "");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(with_nul, "general:num_version_soft"), "2.4.8");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(with_nul, "general:ardrone_name"), "My ARDrone");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(with_nul, "control:euler_angle_max"), "2.0943952e-01");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(with_nul, "general:after"), "");  // past the terminating NUL
+  EXPECT_EQ(ardrone_protocol::findConfigValue(with_nul, "general:num_version"), "");
+  EXPECT_EQ(ardrone_protocol::findConfigValue("= broken\n=\n", "general:x"), "");
 }
 
 }  // namespace

@@ -14,8 +14,8 @@ extern "C"
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -28,13 +28,14 @@ std::vector<uint8_t> readFile(const std::string& name)
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::vector<PaveFrame> parseAll(const std::vector<uint8_t>& d, size_t chunk, PaveParser& parser)
+std::vector<ardrone_protocol::PaveFrame> parseAll(const std::vector<uint8_t>& d, size_t chunk,
+                                                  ardrone_protocol::PaveParser& parser)
 {
-  std::vector<PaveFrame> frames;
+  std::vector<ardrone_protocol::PaveFrame> frames;
   for (size_t i = 0; i < d.size(); i += chunk)
   {
     parser.feed(d.data() + i, std::min(chunk, d.size() - i));
-    PaveFrame f;
+    ardrone_protocol::PaveFrame f;
     while (parser.next(f))
     {
       frames.push_back(f);
@@ -74,18 +75,19 @@ TEST(Pave, CaptureHasTwentyFramesAtAnyChunking)
   const std::vector<uint8_t> d = readFile("pave.bin");
   for (size_t chunk : {size_t{1}, size_t{7}, size_t{1000}, size_t{1460}, d.size()})
   {
-    PaveParser parser;
-    const std::vector<PaveFrame> frames = parseAll(d, chunk, parser);
+    ardrone_protocol::PaveParser parser;
+    const std::vector<ardrone_protocol::PaveFrame> frames = parseAll(d, chunk, parser);
     ASSERT_EQ(frames.size(), 20u) << "chunk " << chunk;
     EXPECT_EQ(parser.framesParsed(), 20u);
     EXPECT_EQ(parser.bufferedBytes(), 0u);
-    for (int e = 0; e < static_cast<int>(PaveError::kCount); ++e)
+    for (int e = 0; e < static_cast<int>(ardrone_protocol::PaveError::kCount); ++e)
     {
-      EXPECT_EQ(parser.errorCount(static_cast<PaveError>(e)), 0u) << toString(static_cast<PaveError>(e));
+      EXPECT_EQ(parser.errorCount(static_cast<ardrone_protocol::PaveError>(e)), 0u)
+          << toString(static_cast<ardrone_protocol::PaveError>(e));
     }
-    const PaveHeader& h0 = frames[0].header;
+    const ardrone_protocol::PaveHeader& h0 = frames[0].header;
     EXPECT_EQ(h0.version, 2);
-    EXPECT_EQ(h0.video_codec, kPaveCodecMpeg4Avc);
+    EXPECT_EQ(h0.video_codec, ardrone_protocol::kPaveCodecMpeg4Avc);
     EXPECT_EQ(h0.header_size, 64);
     EXPECT_EQ(h0.payload_size, 2632u);
     EXPECT_EQ(h0.encoded_width, 640);
@@ -94,14 +96,15 @@ TEST(Pave, CaptureHasTwentyFramesAtAnyChunking)
     EXPECT_EQ(h0.display_height, 360);
     EXPECT_EQ(h0.frame_number, 17368u);
     EXPECT_EQ(h0.timestamp_ms, 1792570814u);
-    EXPECT_EQ(h0.frame_type, kPaveFrameP);
+    EXPECT_EQ(h0.frame_type, ardrone_protocol::kPaveFrameP);
     EXPECT_EQ(h0.stream_id, 5);
     EXPECT_EQ(frames[0].payload.size(), 2632u);
     // Frames 3 and 18 are the IDRs, with SPS (14 bytes) and PPS (10 bytes).
     for (size_t i = 0; i < frames.size(); ++i)
     {
       const bool idr = i == 3 || i == 18;
-      EXPECT_EQ(frames[i].header.frame_type, idr ? kPaveFrameIdr : kPaveFrameP) << i;
+      EXPECT_EQ(frames[i].header.frame_type, idr ? ardrone_protocol::kPaveFrameIdr : ardrone_protocol::kPaveFrameP)
+          << i;
       EXPECT_EQ(containsH264Idr(frames[i].payload.data(), frames[i].payload.size()), idr) << i;
     }
     EXPECT_EQ(frames[3].header.header1_size, 14);
@@ -115,11 +118,11 @@ TEST(Pave, CaptureHasTwentyFramesAtAnyChunking)
 TEST(Pave, SixtyEightByteHeaders)
 {
   const std::vector<uint8_t> d = readFile("pave-68.bin");
-  PaveParser parser;
-  const std::vector<PaveFrame> frames = parseAll(d, 333, parser);
+  ardrone_protocol::PaveParser parser;
+  const std::vector<ardrone_protocol::PaveFrame> frames = parseAll(d, 333, parser);
   ASSERT_EQ(frames.size(), 5u);
-  EXPECT_EQ(parser.errorCount(PaveError::kGarbageBytes), 0u);
-  for (const PaveFrame& f : frames)
+  EXPECT_EQ(parser.errorCount(ardrone_protocol::PaveError::kGarbageBytes), 0u);
+  for (const ardrone_protocol::PaveFrame& f : frames)
   {
     EXPECT_EQ(f.header.header_size, 68);
     EXPECT_EQ(f.header.extra.size(), 4u);
@@ -128,15 +131,15 @@ TEST(Pave, SixtyEightByteHeaders)
     EXPECT_EQ(f.payload[2], 0x00);
     EXPECT_EQ(f.payload[3], 0x01);
   }
-  EXPECT_EQ(frames[0].header.frame_type, kPaveFrameIdr);
+  EXPECT_EQ(frames[0].header.frame_type, ardrone_protocol::kPaveFrameIdr);
   EXPECT_EQ(frames[0].header.payload_size, 10180u);
   EXPECT_EQ(frames[0].header.frame_number, 245401u);
   EXPECT_EQ(frames[4].header.frame_number, 245405u);
   // Re-encoding reproduces the capture byte for byte, extra header bytes included.
   std::vector<uint8_t> again;
-  for (const PaveFrame& f : frames)
+  for (const ardrone_protocol::PaveFrame& f : frames)
   {
-    const std::vector<uint8_t> e = encodePaveFrame(f.header, f.payload.data(), f.payload.size());
+    const std::vector<uint8_t> e = ardrone_protocol::encodePaveFrame(f.header, f.payload.data(), f.payload.size());
     again.insert(again.end(), e.begin(), e.end());
   }
   EXPECT_EQ(again, d);
@@ -145,15 +148,16 @@ TEST(Pave, SixtyEightByteHeaders)
 TEST(Pave, ResynchronisesAfterGarbageAndRefusesOversizedPayloads)
 {
   const std::vector<uint8_t> d = readFile("pave.bin");
-  PaveParser reference;
-  const std::vector<PaveFrame> good = parseAll(d, d.size(), reference);
+  ardrone_protocol::PaveParser reference;
+  const std::vector<ardrone_protocol::PaveFrame> good = parseAll(d, d.size(), reference);
   ASSERT_EQ(good.size(), 20u);
 
   std::vector<uint8_t> stream(1000, 0xAA);  // garbage before the first frame
   size_t garbage = 1000;
   for (size_t i = 0; i < good.size(); ++i)
   {
-    std::vector<uint8_t> e = encodePaveFrame(good[i].header, good[i].payload.data(), good[i].payload.size());
+    std::vector<uint8_t> e =
+        ardrone_protocol::encodePaveFrame(good[i].header, good[i].payload.data(), good[i].payload.size());
     if (i == 5)
     {
       // A header claiming a 10 MB payload: refused, the parser resyncs on the next signature.
@@ -184,44 +188,44 @@ TEST(Pave, ResynchronisesAfterGarbageAndRefusesOversizedPayloads)
   }
   for (size_t chunk : {size_t{3}, size_t{512}, stream.size()})
   {
-    PaveParser parser;
-    const std::vector<PaveFrame> frames = parseAll(stream, chunk, parser);
+    ardrone_protocol::PaveParser parser;
+    const std::vector<ardrone_protocol::PaveFrame> frames = parseAll(stream, chunk, parser);
     ASSERT_EQ(frames.size(), 20u) << "chunk " << chunk;
     for (size_t i = 0; i < frames.size(); ++i)
     {
       EXPECT_EQ(frames[i].payload, good[i].payload) << i;
       EXPECT_EQ(frames[i].header.frame_number, good[i].header.frame_number) << i;
     }
-    EXPECT_EQ(parser.errorCount(PaveError::kOversizedPayload), 1u);
-    EXPECT_EQ(parser.errorCount(PaveError::kBadHeaderSize), 1u);
-    EXPECT_EQ(parser.errorCount(PaveError::kGarbageBytes), garbage);
+    EXPECT_EQ(parser.errorCount(ardrone_protocol::PaveError::kOversizedPayload), 1u);
+    EXPECT_EQ(parser.errorCount(ardrone_protocol::PaveError::kBadHeaderSize), 1u);
+    EXPECT_EQ(parser.errorCount(ardrone_protocol::PaveError::kGarbageBytes), garbage);
   }
 }
 
 TEST(Pave, MemoryStaysBoundedOnEndlessGarbage)
 {
-  PaveParser::Params params;
+  ardrone_protocol::PaveParser::Params params;
   params.max_payload_bytes = 4096;
-  PaveParser parser(params);
+  ardrone_protocol::PaveParser parser(params);
   const std::vector<uint8_t> junk(100000, 0x11);
-  PaveFrame f;
+  ardrone_protocol::PaveFrame f;
   for (int i = 0; i < 50; ++i)
   {
     parser.feed(junk.data(), junk.size());
     EXPECT_FALSE(parser.next(f));
     EXPECT_LE(parser.bufferedBytes(), 3u);
   }
-  EXPECT_EQ(parser.errorCount(PaveError::kGarbageBytes), 50u * 100000 - 3);
+  EXPECT_EQ(parser.errorCount(ardrone_protocol::PaveError::kGarbageBytes), 50u * 100000 - 3);
   params.max_payload_bytes = 10;
-  EXPECT_THROW(PaveParser{params}, std::invalid_argument);
+  EXPECT_THROW(ardrone_protocol::PaveParser{params}, std::invalid_argument);
 }
 
 TEST(Pave, TruncatedFrameIsHeldUntilComplete)
 {
   const std::vector<uint8_t> d = readFile("pave-68.bin");
-  PaveParser parser;
+  ardrone_protocol::PaveParser parser;
   parser.feed(d.data(), 5000);  // the first frame is 68 + 10180 bytes
-  PaveFrame f;
+  ardrone_protocol::PaveFrame f;
   EXPECT_FALSE(parser.next(f));
   EXPECT_EQ(parser.bufferedBytes(), 5000u);
   parser.feed(d.data() + 5000, 68 + 10180 - 5000, 12.5);
@@ -235,13 +239,13 @@ TEST(Pave, TruncatedFrameIsHeldUntilComplete)
 TEST(Video, CaptureDecodesSeventeenImagesAfterTheIdr)
 {
   const std::vector<uint8_t> d = readFile("pave.bin");
-  PaveParser parser;
-  const std::vector<PaveFrame> frames = parseAll(d, 4096, parser);
+  ardrone_protocol::PaveParser parser;
+  const std::vector<ardrone_protocol::PaveFrame> frames = parseAll(d, 4096, parser);
   ASSERT_EQ(frames.size(), 20u);
   VideoDecoder decoder;
   std::vector<DecodedImage> images;
   std::vector<VideoDecodeStatus> status;
-  for (const PaveFrame& f : frames)
+  for (const ardrone_protocol::PaveFrame& f : frames)
   {
     DecodedImage img;
     status.push_back(decoder.decode(f, img));
@@ -281,11 +285,11 @@ TEST(Video, CaptureDecodesSeventeenImagesAfterTheIdr)
 TEST(Video, SixtyEightByteStreamDecodes)
 {
   const std::vector<uint8_t> d = readFile("pave-68.bin");
-  PaveParser parser;
-  const std::vector<PaveFrame> frames = parseAll(d, d.size(), parser);
+  ardrone_protocol::PaveParser parser;
+  const std::vector<ardrone_protocol::PaveFrame> frames = parseAll(d, d.size(), parser);
   VideoDecoder decoder;
   int n = 0;
-  for (const PaveFrame& f : frames)
+  for (const ardrone_protocol::PaveFrame& f : frames)
   {
     DecodedImage img;
     if (decoder.decode(f, img) == VideoDecodeStatus::kImage)
@@ -302,13 +306,13 @@ TEST(Video, RefusesWhatItCannotShow)
 {
   VideoDecoder decoder;
   DecodedImage img;
-  PaveFrame f;
-  f.header.video_codec = kPaveCodecP264;  // AR.Drone 1.0 codec
-  f.header.frame_type = kPaveFrameIdr;
+  ardrone_protocol::PaveFrame f;
+  f.header.video_codec = ardrone_protocol::kPaveCodecP264;  // AR.Drone 1.0 codec
+  f.header.frame_type = ardrone_protocol::kPaveFrameIdr;
   f.payload.assign(100, 0);
   EXPECT_EQ(decoder.decode(f, img), VideoDecodeStatus::kUnsupportedCodec);
-  f.header.video_codec = kPaveCodecMpeg4Avc;
-  f.header.control = kPaveControlAdvertisement;
+  f.header.video_codec = ardrone_protocol::kPaveCodecMpeg4Avc;
+  f.header.control = ardrone_protocol::kPaveControlAdvertisement;
   EXPECT_EQ(decoder.decode(f, img), VideoDecodeStatus::kAdvertisement);
   EXPECT_EQ(decoder.count(VideoDecodeStatus::kUnsupportedCodec), 1u);
   EXPECT_EQ(decoder.count(VideoDecodeStatus::kAdvertisement), 1u);
@@ -334,8 +338,8 @@ uint8_t patternValue(int x, int y, int c, int t)
 TEST_P(SyntheticStream, DecodesToTheEncodedPicture)
 {
   const int pave_codec = GetParam();
-  const AVCodec* codec = pave_codec == kPaveCodecMpeg4Avc ? avcodec_find_encoder_by_name("libx264")
-                                                          : avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+  const AVCodec* codec = pave_codec == ardrone_protocol::kPaveCodecMpeg4Avc ? avcodec_find_encoder_by_name("libx264")
+                                                                            : avcodec_find_encoder(AV_CODEC_ID_MPEG4);
   ASSERT_NE(codec, nullptr);
   AVCodecContext* enc = avcodec_alloc_context3(codec);
   enc->width = 640;
@@ -344,7 +348,7 @@ TEST_P(SyntheticStream, DecodesToTheEncodedPicture)
   enc->time_base = AVRational{1, 30};
   enc->gop_size = 5;
   enc->max_b_frames = 0;
-  if (pave_codec == kPaveCodecMpeg4Avc)
+  if (pave_codec == ardrone_protocol::kPaveCodecMpeg4Avc)
   {
     av_opt_set(enc->priv_data, "preset", "ultrafast", 0);
     av_opt_set(enc->priv_data, "tune", "zerolatency", 0);
@@ -391,21 +395,22 @@ TEST_P(SyntheticStream, DecodesToTheEncodedPicture)
     ASSERT_EQ(avcodec_send_frame(enc, yuv), 0);
     while (avcodec_receive_packet(enc, pkt) == 0)
     {
-      PaveFrame f;
+      ardrone_protocol::PaveFrame f;
       f.header.video_codec = static_cast<uint8_t>(pave_codec);
       f.header.encoded_width = 640;
       f.header.encoded_height = 368;
       f.header.display_width = 640;
       f.header.display_height = 360;
       f.header.frame_number = static_cast<uint32_t>(t);
-      f.header.frame_type = (pkt->flags & AV_PKT_FLAG_KEY) ? kPaveFrameIdr : kPaveFrameP;
+      f.header.frame_type =
+          (pkt->flags & AV_PKT_FLAG_KEY) ? ardrone_protocol::kPaveFrameIdr : ardrone_protocol::kPaveFrameP;
       f.payload.assign(pkt->data, pkt->data + pkt->size);
       av_packet_unref(pkt);
       // Through the wire format and the parser, as the driver receives it.
-      const std::vector<uint8_t> wire = encodePaveFrame(f.header, f.payload.data(), f.payload.size());
-      PaveParser parser;
+      const std::vector<uint8_t> wire = ardrone_protocol::encodePaveFrame(f.header, f.payload.data(), f.payload.size());
+      ardrone_protocol::PaveParser parser;
       parser.feed(wire.data(), wire.size());
-      PaveFrame g;
+      ardrone_protocol::PaveFrame g;
       ASSERT_TRUE(parser.next(g));
       DecodedImage img;
       ASSERT_EQ(decoder.decode(g, img), VideoDecodeStatus::kImage) << "frame " << t;
@@ -439,8 +444,8 @@ TEST_P(SyntheticStream, DecodesToTheEncodedPicture)
 }
 
 INSTANTIATE_TEST_SUITE_P(Codecs, SyntheticStream,
-                         ::testing::Values(static_cast<int>(kPaveCodecMpeg4Avc),
-                                           static_cast<int>(kPaveCodecMpeg4Visual)));
+                         ::testing::Values(static_cast<int>(ardrone_protocol::kPaveCodecMpeg4Avc),
+                                           static_cast<int>(ardrone_protocol::kPaveCodecMpeg4Visual)));
 
 }  // namespace
 }  // namespace ardrone_driver

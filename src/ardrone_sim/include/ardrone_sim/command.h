@@ -26,10 +26,10 @@ struct TwistConversion
   bool clamped = false;     // a component outside [-1, 1] was clamped
 };
 
-// ardrone_autonomy's cmd_vel semantics (ardrone_protocol.md 7.3): each component clamped to
-// [-1, 1]; auto-hover when linear x/y/z and angular z are all within 1e-6 of zero AND angular x
-// and y are exactly zero (a non-zero angular.x or .y sends zero tilt without hover). A
-// non-finite component is refused and the command becomes hover.
+// ardrone_autonomy's cmd_vel semantics (docs/PROTOCOL.md §7.3): each
+// component clamped to [-1, 1]; auto-hover under the driver's own rule,
+// ardrone_protocol::isHoverCommand (|linear x/y/z|, |angular z| < 1e-6 and angular x and y exactly
+// zero). A non-finite component is refused and the command becomes hover.
 TwistConversion commandFromTwist(double linear_x, double linear_y, double linear_z, double angular_x, double angular_y,
                                  double angular_z);
 

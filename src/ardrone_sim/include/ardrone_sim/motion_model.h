@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ardrone_protocol/config_keys.h"
 #include "ardrone_sim/command.h"
 
 namespace ardrone_sim
@@ -24,7 +25,7 @@ enum class FlightState
 };
 
 const char* toString(FlightState state);
-// Major ctrl_state of ardrone_protocol.md 4.4: landed 2, flying 3, hovering 4, take-off 6,
+// Major ctrl_state of docs/PROTOCOL.md §4.4: landed 2, flying 3, hovering 4, take-off 6,
 // landing 8; emergency reports 0 (DEFAULT) with the emergency state bit set.
 uint16_t ctrlStateMajor(FlightState state);
 // Motors running (take-off, hover, flight, landing).
@@ -46,8 +47,9 @@ struct MotionParams
   double p_theta_rad_per_mps = 0.057;
   // Eq. 18: v = velocity_gain * s * theta_max, theta_max in degrees (m/s per degree).
   double velocity_gain_mps_per_deg = 0.2967;
-  // ardrone_autonomy's control:euler_angle_max (rad); 30 deg reproduces the paper's Table 1.
-  double euler_angle_max_rad = 0.5235987755982988;
+  // ardrone_autonomy's control:euler_angle_max (rad). The simulator flies with the largest value
+  // the drone accepts, 0.52 rad (the Developer Guide's "0.52 (ie. 30 deg)"), the paper's 30 deg.
+  double euler_angle_max_rad = ardrone_protocol::kEulerAngleMaxLimitRad;
   double control_vz_max_mps = 0.7;
   double control_yaw_radps = 1.7453292519943295;
   // Altitude limits above the surface below the drone (control:altitude_max / altitude_min).

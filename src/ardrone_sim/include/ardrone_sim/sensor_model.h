@@ -14,7 +14,7 @@
 
 namespace ardrone_sim
 {
-// Navdata state-word bits (ardrone_protocol.md 4.2).
+// Navdata state-word bits (docs/PROTOCOL.md §4.2).
 namespace state_bits
 {
 constexpr uint32_t kFly = 1u << 0;

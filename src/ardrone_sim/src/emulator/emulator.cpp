@@ -101,7 +101,7 @@ void Emulator::readUdp(double now_s)
 {
   uint8_t buffer[kUdpBufferBytes];
   size_t size = 0;
-  ardrone_driver::Endpoint from;
+  ardrone_protocol::Endpoint from;
   while (at_socket_.receive(buffer, sizeof(buffer), &size, &from))
   {
     if (link_up_)
@@ -144,7 +144,7 @@ void Emulator::droneLoop()
     const double now = monoNow();
     FirmwareOutput out;
     DroneState truth;
-    std::optional<ardrone_driver::Endpoint> client;
+    std::optional<ardrone_protocol::Endpoint> client;
     int codec_fps = 30;
     int bitrate_kbps = params_.video_bitrate_kbps;
     std::vector<std::string> dumps;

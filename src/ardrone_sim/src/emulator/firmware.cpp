@@ -10,29 +10,26 @@
 #include <stdexcept>
 #include <utility>
 
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/config_keys.h"
+#include "ardrone_protocol/navdata.h"
 #include "ardrone_sim/emulator/navdata_composer.h"
 
 namespace ardrone_sim
 {
 namespace
 {
-using ardrone_driver::AtCommand;
-using ardrone_driver::Endpoint;
+using ardrone_protocol::AtCommand;
+using ardrone_protocol::Endpoint;
 using Entry = DroneConfig::Entry;
 
 constexpr char kDefaultId[] = "00000000";
 constexpr double kRadToDeg = 180.0 / M_PI;
-// AR.Drone 2.0 video codec ids (ardrone_protocol.md 5.2): the one live stream emulated.
-constexpr int kH264_360pCodec = 0x81;
-// The SDK's outdoor defaults (ardrone_protocol.md 3.2): 20 deg, 1000 mm/s, 200 deg/s.
-constexpr double kOutdoorEulerAngleMaxRad = 0.3490658503988659;
-constexpr double kOutdoorControlVzMaxMmS = 1000.0;
-constexpr double kOutdoorControlYawRadS = 3.490658503988659;
-// Ranges of the control keys (ardrone_protocol.md 3.2; euler_angle_max up to the simulator's 30 deg).
-constexpr double kEulerAngleMaxLimitRad = 0.5236;
-constexpr double kVzMaxMinMmS = 200.0, kVzMaxMaxMmS = 2000.0;
-constexpr double kYawMinRadS = 0.7, kYawMaxRadS = 6.11;
+// The one live stream emulated, the SDK's outdoor defaults and the accepted ranges of the control
+// keys are the protocol's (docs/PROTOCOL.md §3.2), shared with the driver.
+using ardrone_protocol::kCodecH264_360p;
+using ardrone_protocol::kOutdoorControlVzMaxMmS;
+using ardrone_protocol::kOutdoorControlYawRadS;
+using ardrone_protocol::kOutdoorEulerAngleMaxRad;
 
 std::string numberText(double v)
 {
@@ -177,7 +174,7 @@ DroneConfig defaultDroneConfig(const SimParams& sim, const EmulatorParams& param
       key("video:bitrate", bitrate, kA),
       key("video:max_bitrate", bitrate, kS),
       key("video:bitrate_ctrl_mode", "0", kA),
-      key("video:video_codec", std::to_string(kH264_360pCodec), kS),
+      key("video:video_codec", std::to_string(kCodecH264_360p), kS),
       key("video:video_channel", std::to_string(sim.video_channel), kS),
       key("video:video_on_usb", "FALSE", kC),
       key("video:video_file_index", "1", kC),
@@ -298,7 +295,7 @@ void DroneFirmware::onAtDatagram(const uint8_t* data, size_t size, const Endpoin
   }
   for (const AtCommand& cmd : commands)
   {
-    // Sequence rule (ardrone_protocol.md 1.5): 1 resets the counter; otherwise the number must
+    // Sequence rule (docs/PROTOCOL.md §1.5): 1 resets the counter; otherwise the number must
     // grow.
     if (cmd.sequence != 1 && have_at_sequence_ && cmd.sequence <= last_at_sequence_)
     {
@@ -321,15 +318,15 @@ void DroneFirmware::execute(const AtCommand& cmd, double now_s)
   if (cmd.name == "REF")
   {
     uint32_t input = 0;
-    if (ardrone_driver::decodeRef(cmd, input))
+    if (ardrone_protocol::decodeRef(cmd, input))
     {
       handleRef(input);
     }
   }
   else if (cmd.name == "PCMD" || cmd.name == "PCMD_MAG")
   {
-    ardrone_driver::PcmdArgs args;
-    if (ardrone_driver::decodePcmd(cmd, args))
+    ardrone_protocol::PcmdArgs args;
+    if (ardrone_protocol::decodePcmd(cmd, args))
     {
       handlePcmd(args, cmd.sequence, now_s);
     }
@@ -345,7 +342,7 @@ void DroneFirmware::execute(const AtCommand& cmd, double now_s)
   {
     int32_t device = -1;
     // Magnetometer calibration (device 0) needs the drone in the air.
-    if (ardrone_driver::argInt(cmd, 0, device) && device == 0 && sim_->truth().airborne())
+    if (ardrone_protocol::argInt(cmd, 0, device) && device == 0 && sim_->truth().airborne())
     {
       ++counters_.calibrations;
     }
@@ -357,7 +354,7 @@ void DroneFirmware::execute(const AtCommand& cmd, double now_s)
   else if (cmd.name == "CONFIG")
   {
     std::string key, value;
-    if (ardrone_driver::decodeConfig(cmd, key, value))
+    if (ardrone_protocol::decodeConfig(cmd, key, value))
     {
       handleConfig(key, value);
     }
@@ -366,18 +363,18 @@ void DroneFirmware::execute(const AtCommand& cmd, double now_s)
   else if (cmd.name == "CTRL")
   {
     int mode = -1;
-    if (ardrone_driver::decodeCtrl(cmd, mode))
+    if (ardrone_protocol::decodeCtrl(cmd, mode))
     {
-      if (mode == ardrone_driver::kCtrlAck)
+      if (mode == ardrone_protocol::kCtrlAck)
       {
         ack_ = false;
       }
-      else if (mode == ardrone_driver::kCtrlConfigGet)
+      else if (mode == ardrone_protocol::kCtrlConfigGet)
       {
         ++config_dump_requests_;
         ++counters_.config_dump_requests;
       }
-      else if (mode == ardrone_driver::kCtrlCustomConfigGet)
+      else if (mode == ardrone_protocol::kCtrlCustomConfigGet)
       {
         ++custom_dump_requests_;
       }
@@ -396,8 +393,8 @@ void DroneFirmware::execute(const AtCommand& cmd, double now_s)
 
 void DroneFirmware::handleRef(uint32_t input)
 {
-  const bool start = (input & ardrone_driver::kRefStartBit) != 0;
-  const bool select = (input & ardrone_driver::kRefSelectBit) != 0;
+  const bool start = (input & ardrone_protocol::kRefStartBit) != 0;
+  const bool select = (input & ardrone_protocol::kRefSelectBit) != 0;
   if (select && !ref_select_)
   {
     if (sim_->toggleEmergency())
@@ -424,14 +421,14 @@ void DroneFirmware::handleRef(uint32_t input)
   ref_select_ = select;
 }
 
-void DroneFirmware::handlePcmd(const ardrone_driver::PcmdArgs& args, uint32_t sequence, double now_s)
+void DroneFirmware::handlePcmd(const ardrone_protocol::PcmdArgs& args, uint32_t sequence, double now_s)
 {
   (void)now_s;
   pcmd_ = args;
   pcmd_sequence_ = sequence;
   pcmd_drone_time_s_ = sim_->time();
   PilotCommand c;
-  c.hover = (args.flag & ardrone_driver::kPcmdProgressive) == 0;
+  c.hover = (args.flag & ardrone_protocol::kPcmdProgressive) == 0;
   if (!c.hover)
   {
     // Drone axes -> REP-103 (command.h): pitch < 0 = nose down = forward, roll < 0 = bank left,
@@ -520,11 +517,12 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
   struct Limit
   {
     const char* name;
-    double lo, hi;
+    bool (*accepted)(double);
+    const char* range;
   };
-  static const Limit kLimits[] = {{"euler_angle_max", 1e-3, kEulerAngleMaxLimitRad},
-                                  {"control_vz_max", kVzMaxMinMmS, kVzMaxMaxMmS},
-                                  {"control_yaw", kYawMinRadS, kYawMaxRadS}};
+  static const Limit kLimits[] = {{"euler_angle_max", ardrone_protocol::eulerAngleMaxAccepted, "(0, 0.52]"},
+                                  {"control_vz_max", ardrone_protocol::controlVzMaxAccepted, "[200, 2000]"},
+                                  {"control_yaw", ardrone_protocol::controlYawAccepted, "[0.7, 6.11]"}};
   for (const Limit& l : kLimits)
   {
     for (const char* copy : {"", "indoor_", "outdoor_"})
@@ -533,9 +531,9 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
       {
         continue;
       }
-      if (!parseDouble(value, &d) || d < l.lo || d > l.hi)
+      if (!parseDouble(value, &d) || !l.accepted(d))
       {
-        return "must be a number in [" + numberText(l.lo) + ", " + numberText(l.hi) + "]";
+        return std::string("must be a number in ") + l.range;
       }
       const bool bare = copy[0] == '\0';
       const std::string target = bare ? std::string("control:") + (outdoor ? "outdoor_" : "indoor_") + l.name : key;
@@ -577,7 +575,8 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
   if (key == "control:altitude_max" || key == "control:altitude_min")
   {
     const bool max = key == "control:altitude_max";
-    if (!parseDouble(value, &d) || d < (max ? 500.0 : 50.0) || d > (max ? 100000.0 : 10000.0))
+    if (!parseDouble(value, &d) ||
+        !(max ? ardrone_protocol::altitudeMaxAccepted(d) : ardrone_protocol::altitudeMinAccepted(d)))
     {
       return max ? "must be in [500, 100000] mm" : "must be in [50, 10000] mm";
     }
@@ -632,7 +631,7 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
   }
   if (key == "video:video_codec")
   {
-    if (!parseInt(value, &i) || i != kH264_360pCodec)
+    if (!parseInt(value, &i) || i != kCodecH264_360p)
     {
       return "only 129 (H264_360P, 640x360) is emulated";
     }
@@ -748,7 +747,7 @@ FirmwareOutput DroneFirmware::step(double now_s)
     restart_sequence_ = false;
   }
   ++sequence_;
-  ardrone_driver::NavdataPacket packet;
+  ardrone_protocol::NavdataPacket packet;
   if (bootstrap_)
   {
     packet = bootstrapNavdata(state_, sequence_);
@@ -768,7 +767,7 @@ FirmwareOutput DroneFirmware::step(double now_s)
     const uint32_t options = demo_ ? navdata_options_ : 0xFFFFFFFFu;
     packet = composeNavdata(sample, sim_->truth(), sim_->params().motion, c, options);
   }
-  out.navdata = ardrone_driver::encodeNavdata(packet);
+  out.navdata = ardrone_protocol::encodeNavdata(packet);
   ++counters_.navdata_packets;
   return out;
 }
@@ -778,27 +777,27 @@ void DroneFirmware::updateState(const SensorSample& sample)
   uint32_t w = sample.state_word;
   if (ack_)
   {
-    w |= ardrone_driver::kStateCommandAck;
+    w |= ardrone_protocol::kStateCommandAck;
   }
   if (bootstrap_)
   {
-    w |= ardrone_driver::kStateNavdataBootstrap;
+    w |= ardrone_protocol::kStateNavdataBootstrap;
   }
   else if (demo_)
   {
-    w |= ardrone_driver::kStateNavdataDemo;
+    w |= ardrone_protocol::kStateNavdataDemo;
   }
   if (com_lost_)
   {
-    w |= ardrone_driver::kStateComLost;
+    w |= ardrone_protocol::kStateComLost;
   }
   if (com_watchdog_)
   {
-    w |= ardrone_driver::kStateComWatchdog;
+    w |= ardrone_protocol::kStateComWatchdog;
   }
   state_ = w;
 
-  // Minor states of ardrone_protocol.md 4.4.
+  // Minor states of docs/PROTOCOL.md §4.4.
   switch (sample.flight_state)
   {
     case FlightState::kHovering:

@@ -8,7 +8,7 @@ namespace ardrone_sim
 {
 namespace
 {
-using ardrone_driver::NavdataPacket;
+using ardrone_protocol::NavdataPacket;
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kRadToMdeg = 1000.0 * kRadToDeg;
@@ -75,11 +75,11 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
   const Eigen::Vector3d accel_drone_mg = toDroneAxes(s.linear_acceleration_mps2) * (1000.0 / kGravityMps2);
   const Eigen::Vector3d gyro_drone_deg_s = toDroneAxes(s.angular_velocity_radps) * kRadToDeg;
   const int32_t sonar_mm = s.sonar_valid ? saturate<int32_t>(s.sonar_range_m * 1000.0) : 0;
-  const bool hover = (c.pcmd.flag & ardrone_driver::kPcmdProgressive) == 0;
+  const bool hover = (c.pcmd.flag & ardrone_protocol::kPcmdProgressive) == 0;
 
-  if (selected(options, ardrone_driver::kTagDemo))
+  if (selected(options, ardrone_protocol::kTagDemo))
   {
-    ardrone_driver::NavdataDemo d;
+    ardrone_protocol::NavdataDemo d;
     d.ctrl_state = (static_cast<uint32_t>(s.ctrl_state_major) << 16) | c.ctrl_state_minor;
     d.battery_percent = saturate<uint32_t>(std::clamp(s.battery_percent, 0.0, 100.0));
     d.theta_mdeg = theta_mdeg;
@@ -94,13 +94,13 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     d.drone_camera_rot = identity33();
     p.demo = d;
   }
-  if (selected(options, ardrone_driver::kTagTime))
+  if (selected(options, ardrone_protocol::kTagTime))
   {
-    p.time = ardrone_driver::NavdataTime{s.drone_time_raw};
+    p.time = ardrone_protocol::NavdataTime{s.drone_time_raw};
   }
-  if (selected(options, ardrone_driver::kTagRawMeasures))
+  if (selected(options, ardrone_protocol::kTagRawMeasures))
   {
-    ardrone_driver::NavdataRawMeasures r;
+    ardrone_protocol::NavdataRawMeasures r;
     for (int i = 0; i < 3; ++i)
     {
       r.raw_accs[i] = saturate<uint16_t>(std::clamp(kRawAccCentre + kRawAccLsbPerMg * accel_drone_mg[i], 0.0, 4095.0));
@@ -116,9 +116,9 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     r.alt_temp_raw_mm = sonar_mm;
     p.raw_measures = r;
   }
-  if (selected(options, ardrone_driver::kTagPhysMeasures))
+  if (selected(options, ardrone_protocol::kTagPhysMeasures))
   {
-    ardrone_driver::NavdataPhysMeasures ph;
+    ardrone_protocol::NavdataPhysMeasures ph;
     // ardrone_driver reads this field as deg C (the real capture shows 45.3 next to the
     // barometer's 43.5 deg C), whatever its name says.
     ph.accs_temp_k = static_cast<float>(s.accelerometer_temperature_k - 273.15);
@@ -126,19 +126,19 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     ph.phys_gyros_deg_s = toFloats(gyro_drone_deg_s, 1.0);
     p.phys_measures = ph;
   }
-  if (selected(options, ardrone_driver::kTagEulerAngles))
+  if (selected(options, ardrone_protocol::kTagEulerAngles))
   {
     // The accelerometer's own tilt estimate (REP-103 specific force f): roll = atan2(fy, fz),
     // pitch = atan2(-fx, |f_yz|); reported in the drone's convention.
     const Eigen::Vector3d& f = s.linear_acceleration_mps2;
     const double roll_a = std::atan2(f.y(), f.z());
     const double pitch_a = std::atan2(-f.x(), std::hypot(f.y(), f.z()));
-    p.euler_angles = ardrone_driver::NavdataEulerAngles{static_cast<float>(-pitch_a * kRadToMdeg),
-                                                        static_cast<float>(roll_a * kRadToMdeg)};
+    p.euler_angles = ardrone_protocol::NavdataEulerAngles{static_cast<float>(-pitch_a * kRadToMdeg),
+                                                          static_cast<float>(roll_a * kRadToMdeg)};
   }
-  if (selected(options, ardrone_driver::kTagReferences))
+  if (selected(options, ardrone_protocol::kTagReferences))
   {
-    ardrone_driver::NavdataReferences ref;
+    ardrone_protocol::NavdataReferences ref;
     if (!hover)
     {
       ref.ref_theta_mdeg = saturate<int32_t>(c.pcmd.pitch * motion.euler_angle_max_rad * kRadToMdeg);
@@ -156,13 +156,13 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     ref.ui_seq = saturate<int32_t>(c.pcmd_sequence);
     p.references = ref;
   }
-  if (selected(options, ardrone_driver::kTagTrims))
+  if (selected(options, ardrone_protocol::kTagTrims))
   {
-    p.trims = ardrone_driver::NavdataTrims{};
+    p.trims = ardrone_protocol::NavdataTrims{};
   }
-  if (selected(options, ardrone_driver::kTagPwm))
+  if (selected(options, ardrone_protocol::kTagPwm))
   {
-    ardrone_driver::NavdataPwm pwm;
+    ardrone_protocol::NavdataPwm pwm;
     for (int i = 0; i < 4; ++i)
     {
       pwm.motor[i] = s.motor_pwm[i];
@@ -172,9 +172,9 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     pwm.vz_ref = static_cast<float>(-truth.target_velocity_mps.z() * 1000.0);
     p.pwm = pwm;
   }
-  if (selected(options, ardrone_driver::kTagAltitude))
+  if (selected(options, ardrone_protocol::kTagAltitude))
   {
-    ardrone_driver::NavdataAltitude a;
+    ardrone_protocol::NavdataAltitude a;
     a.altitude_vision_mm = altitude_mm;
     a.altitude_vz_mm_s = static_cast<float>(s.altitude_vz_mps * 1000.0);  // up positive, as the driver reads it
     a.altitude_ref_mm = altitude_mm;
@@ -187,9 +187,9 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     a.est_state = a.obs_state;
     p.altitude = a;
   }
-  if (selected(options, ardrone_driver::kTagVision))
+  if (selected(options, ardrone_protocol::kTagVision))
   {
-    ardrone_driver::NavdataVision v;
+    ardrone_protocol::NavdataVision v;
     v.vision_state = 2;
     v.new_raw_picture = saturate<int32_t>(c.video_frame_number);
     v.theta_capture_rad = static_cast<float>(-s.pitch_rad);
@@ -200,26 +200,26 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     v.body_v_mm_s = toFloats(v_drone_mm_s, 1.0);
     p.vision = v;
   }
-  if (selected(options, ardrone_driver::kTagVisionDetect))
+  if (selected(options, ardrone_protocol::kTagVisionDetect))
   {
-    p.vision_detect = ardrone_driver::NavdataVisionDetect{};
+    p.vision_detect = ardrone_protocol::NavdataVisionDetect{};
   }
-  if (selected(options, ardrone_driver::kTagWatchdog))
+  if (selected(options, ardrone_protocol::kTagWatchdog))
   {
-    p.watchdog = ardrone_driver::NavdataWatchdog{c.watchdog_ms};
+    p.watchdog = ardrone_protocol::NavdataWatchdog{c.watchdog_ms};
   }
-  if (s.has_pressure && selected(options, ardrone_driver::kTagPressureRaw))
+  if (s.has_pressure && selected(options, ardrone_protocol::kTagPressureRaw))
   {
-    ardrone_driver::NavdataPressureRaw pr;
+    ardrone_protocol::NavdataPressureRaw pr;
     pr.up = saturate<int32_t>(s.pressure_pa);
     pr.ut = saturate<int16_t>(s.temperature_c * 10.0);
     pr.temperature_0p1_c = saturate<int32_t>(s.temperature_c * 10.0);
     pr.pressure_pa = saturate<int32_t>(s.pressure_pa);
     p.pressure_raw = pr;
   }
-  if (s.has_magnetometer && selected(options, ardrone_driver::kTagMagneto))
+  if (s.has_magnetometer && selected(options, ardrone_protocol::kTagMagneto))
   {
-    ardrone_driver::NavdataMagneto m;
+    ardrone_protocol::NavdataMagneto m;
     const Eigen::Vector3d b_mg = toDroneAxes(s.magnetic_field_t) * kTeslaToMilliGauss;
     for (int i = 0; i < 3; ++i)
     {
@@ -234,28 +234,28 @@ NavdataPacket composeNavdata(const SensorSample& s, const DroneState& truth, con
     m.magneto_radius_mg = static_cast<float>(b_mg.norm());
     p.magneto = m;
   }
-  if (selected(options, ardrone_driver::kTagWindSpeed))
+  if (selected(options, ardrone_protocol::kTagWindSpeed))
   {
-    p.wind_speed = ardrone_driver::NavdataWindSpeed{};  // the simulated room has no wind
+    p.wind_speed = ardrone_protocol::NavdataWindSpeed{};  // the simulated room has no wind
   }
-  if (selected(options, ardrone_driver::kTagKalmanPressure))
+  if (selected(options, ardrone_protocol::kTagKalmanPressure))
   {
-    ardrone_driver::NavdataKalmanPressure k;
+    ardrone_protocol::NavdataKalmanPressure k;
     k.est_z = static_cast<float>(s.altitude_m);
     k.est_zdot = static_cast<float>(s.altitude_vz_mps);
     k.bool_effet_sol = truth.airborne() && s.altitude_m < 0.3 ? 1 : 0;
     k.flag_rejet_us = s.sonar_valid ? 0 : 1;
     p.kalman_pressure = k;
   }
-  if (selected(options, ardrone_driver::kTagHdVideoStream))
+  if (selected(options, ardrone_protocol::kTagHdVideoStream))
   {
-    ardrone_driver::NavdataHdVideoStream h;
+    ardrone_protocol::NavdataHdVideoStream h;
     h.frame_number = c.video_frame_number;
     p.hdvideo_stream = h;
   }
-  if (selected(options, ardrone_driver::kTagWifi))
+  if (selected(options, ardrone_protocol::kTagWifi))
   {
-    p.wifi = ardrone_driver::NavdataWifi{1};
+    p.wifi = ardrone_protocol::NavdataWifi{1};
   }
   return p;
 }

@@ -57,7 +57,7 @@ int waitReadable(const int* fds, size_t count, double timeout_s)
   return -1;
 }
 
-TcpConnection::TcpConnection(int fd, const ardrone_driver::Endpoint& peer) : fd_(fd), peer_(peer) {}
+TcpConnection::TcpConnection(int fd, const ardrone_protocol::Endpoint& peer) : fd_(fd), peer_(peer) {}
 
 TcpConnection::~TcpConnection()
 {
@@ -194,7 +194,7 @@ uint16_t UdpPort::localPort() const
   return ntohs(addr.sin_port);
 }
 
-bool UdpPort::receive(uint8_t* buffer, size_t capacity, size_t* size, ardrone_driver::Endpoint* from)
+bool UdpPort::receive(uint8_t* buffer, size_t capacity, size_t* size, ardrone_protocol::Endpoint* from)
 {
   if (fd_ < 0)
   {
@@ -221,7 +221,7 @@ bool UdpPort::receive(uint8_t* buffer, size_t capacity, size_t* size, ardrone_dr
   }
 }
 
-bool UdpPort::sendTo(const ardrone_driver::Endpoint& to, const uint8_t* data, size_t size)
+bool UdpPort::sendTo(const ardrone_protocol::Endpoint& to, const uint8_t* data, size_t size)
 {
   if (fd_ < 0)
   {
@@ -301,7 +301,7 @@ TcpConnection TcpListener::accept(double timeout_s)
   }
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
-  ardrone_driver::Endpoint peer;
+  ardrone_protocol::Endpoint peer;
   peer.address = ntohl(addr.sin_addr.s_addr);
   peer.port = ntohs(addr.sin_port);
   return TcpConnection(fd, peer);

@@ -17,7 +17,7 @@ extern "C"
 
 #include <opencv2/imgproc.hpp>
 
-#include "ardrone_driver/pave.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_sim
 {
@@ -373,9 +373,9 @@ bool H264Encoder::encode(const cv::Mat& rgb, bool force_idr, EncodedFrame* out)
 std::vector<uint8_t> paveFrame(const EncodedFrame& frame, uint32_t frame_number, uint32_t timestamp_ms,
                                uint64_t stream_byte_position)
 {
-  ardrone_driver::PaveHeader h;
+  ardrone_protocol::PaveHeader h;
   h.version = 2;
-  h.video_codec = ardrone_driver::kPaveCodecMpeg4Avc;
+  h.video_codec = ardrone_protocol::kPaveCodecMpeg4Avc;
   h.header_size = 64;
   h.encoded_width = kStreamWidthPx;
   h.encoded_height = kStreamEncodedHeightPx;
@@ -385,7 +385,7 @@ std::vector<uint8_t> paveFrame(const EncodedFrame& frame, uint32_t frame_number,
   h.timestamp_ms = timestamp_ms;
   h.total_chunks = 1;
   h.chunk_index = 0;
-  h.frame_type = frame.idr ? ardrone_driver::kPaveFrameIdr : ardrone_driver::kPaveFrameP;
+  h.frame_type = frame.idr ? ardrone_protocol::kPaveFrameIdr : ardrone_protocol::kPaveFrameP;
   h.control = 0;
   h.stream_byte_position_lw = static_cast<uint32_t>(stream_byte_position & 0xFFFFFFFFu);
   h.stream_byte_position_uw = static_cast<uint32_t>(stream_byte_position >> 32);
@@ -394,7 +394,7 @@ std::vector<uint8_t> paveFrame(const EncodedFrame& frame, uint32_t frame_number,
   h.slice_index = 0;
   h.header1_size = frame.sps_bytes;
   h.header2_size = frame.pps_bytes;
-  return ardrone_driver::encodePaveFrame(h, frame.annexb.data(), frame.annexb.size());
+  return ardrone_protocol::encodePaveFrame(h, frame.annexb.data(), frame.annexb.size());
 }
 
 }  // namespace ardrone_sim

@@ -19,7 +19,7 @@ namespace
 constexpr double kDiagnosticsPeriodS = 0.25;
 constexpr double kCalibrationTolerancePx = 0.5;
 
-std::string endpointText(const std::optional<ardrone_driver::Endpoint>& e)
+std::string endpointText(const std::optional<ardrone_protocol::Endpoint>& e)
 {
   return e ? e->toString() : std::string("none");
 }
@@ -192,7 +192,7 @@ void EmulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
     stat.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "serving %s, %s", s.navdata_client->toString().c_str(),
                   toString(s.flight_state));
   }
-  const ardrone_driver::PcmdArgs& c = s.last_pcmd;
+  const ardrone_protocol::PcmdArgs& c = s.last_pcmd;
   stat.add("link", s.link_up ? "up" : "down");
   stat.add("flight state", toString(s.flight_state));
   stat.add("state word", hex(s.state));

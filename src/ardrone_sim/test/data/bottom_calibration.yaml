@@ -1,5 +1,5 @@
 # camera_info_manager / camera_calibration format; the AR.Drone 2 sample bottom calibration at
-# 640x360 (ardrone_autonomy data/camera_info/ardrone_bottom.yaml, via ardrone_protocol.md 6).
+# 640x360 (ardrone_autonomy data/camera_info/ardrone_bottom.yaml, via docs/PROTOCOL.md §6).
 image_width: 640
 image_height: 360
 camera_name: ardrone_bottom

@@ -1,4 +1,4 @@
-// cmd_vel semantics of ardrone_autonomy (ardrone_protocol.md 7.3): the hover rule, clamping and
+// cmd_vel semantics of ardrone_autonomy (docs/PROTOCOL.md §7.3): the hover rule, clamping and
 // refusal of non-finite values.
 #include <limits>
 
@@ -21,9 +21,12 @@ TEST(Command, AllZeroIsAutoHover)
   EXPECT_FALSE(c.clamped);
 }
 
+// The threshold is the driver's (ardrone_autonomy's fabs(v) < 1e-6): 1e-6 itself is not zero.
 TEST(Command, WithinEpsilonOfZeroIsStillHover)
 {
-  EXPECT_TRUE(commandFromTwist(1e-6, -1e-6, 5e-7, 0, 0, -1e-6).command.hover);
+  EXPECT_TRUE(commandFromTwist(9.99e-7, -9.99e-7, 5e-7, 0, 0, -9.99e-7).command.hover);
+  EXPECT_FALSE(commandFromTwist(1e-6, 0, 0, 0, 0, 0).command.hover);
+  EXPECT_FALSE(commandFromTwist(0, 0, 0, 0, 0, -1e-6).command.hover);
   EXPECT_FALSE(commandFromTwist(1.1e-6, 0, 0, 0, 0, 0).command.hover);
   EXPECT_FALSE(commandFromTwist(0, 0, 0, 0, 0, 2e-6).command.hover);
 }

@@ -18,13 +18,13 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "ardrone_driver/at_commands.h"
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/navdata.h"
-#include "ardrone_driver/net.h"
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/navdata.h"
+#include "ardrone_protocol/net.h"
+#include "ardrone_protocol/pave.h"
 #include "ardrone_sim/emulator/emulator.h"
 #include "ardrone_sim/emulator/navdata_composer.h"
 
@@ -32,10 +32,10 @@ namespace ardrone_sim
 {
 namespace
 {
-using ardrone_driver::Endpoint;
-using ardrone_driver::IoResult;
-using ardrone_driver::NavdataPacket;
-using ardrone_driver::NavdataStatus;
+using ardrone_protocol::Endpoint;
+using ardrone_protocol::IoResult;
+using ardrone_protocol::NavdataPacket;
+using ardrone_protocol::NavdataStatus;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since)
@@ -67,8 +67,8 @@ std::unique_ptr<Emulator> makeEmulator(bool noise = false,
 struct Client
 {
   explicit Client(const Emulator& e)
-      : navdata_ep(ardrone_driver::makeEndpoint("127.0.0.1", e.navdataPort())),
-        at_ep(ardrone_driver::makeEndpoint("127.0.0.1", e.atPort()))
+      : navdata_ep(ardrone_protocol::makeEndpoint("127.0.0.1", e.navdataPort())),
+        at_ep(ardrone_protocol::makeEndpoint("127.0.0.1", e.atPort()))
   {
     navdata.bind("127.0.0.1", 0);
     at.bind("127.0.0.1", 0);
@@ -76,7 +76,7 @@ struct Client
 
   void trigger()
   {
-    navdata.sendTo(navdata_ep, ardrone_driver::kNavdataTrigger, sizeof(ardrone_driver::kNavdataTrigger));
+    navdata.sendTo(navdata_ep, ardrone_protocol::kNavdataTrigger, sizeof(ardrone_protocol::kNavdataTrigger));
   }
 
   void send(const std::string& commands)
@@ -87,7 +87,7 @@ struct Client
   // The next datagram, decoded; every datagram must decode (structure and checksum).
   bool receive(NavdataPacket* p, double timeout_s = 0.5)
   {
-    uint8_t buffer[ardrone_driver::kNavdataMaxBytes];
+    uint8_t buffer[ardrone_protocol::kNavdataMaxBytes];
     size_t size = 0;
     Endpoint from;
     if (navdata.receive(buffer, sizeof(buffer), size, from, timeout_s) != IoResult::kData)
@@ -95,8 +95,8 @@ struct Client
       return false;
     }
     EXPECT_EQ(from, navdata_ep) << "navdata must come from the navdata port";
-    const NavdataStatus status = ardrone_driver::decodeNavdata(buffer, size, *p);
-    EXPECT_EQ(status, NavdataStatus::kOk) << ardrone_driver::toString(status);
+    const NavdataStatus status = ardrone_protocol::decodeNavdata(buffer, size, *p);
+    EXPECT_EQ(status, NavdataStatus::kOk) << ardrone_protocol::toString(status);
     ++received;
     return status == NavdataStatus::kOk;
   }
@@ -132,18 +132,18 @@ struct Client
   {
     trigger();
     ASSERT_TRUE(
-        waitFor([](const NavdataPacket& p) { return p.hasState(ardrone_driver::kStateNavdataBootstrap); }, 2.0));
+        waitFor([](const NavdataPacket& p) { return p.hasState(ardrone_protocol::kStateNavdataBootstrap); }, 2.0));
     send(encoder.config("general:navdata_demo", "FALSE"));
-    ASSERT_TRUE(waitFor([](const NavdataPacket& p) { return p.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
-    send(encoder.ctrl(ardrone_driver::kCtrlAck));
-    ASSERT_TRUE(waitFor([](const NavdataPacket& p) { return !p.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
+    ASSERT_TRUE(waitFor([](const NavdataPacket& p) { return p.hasState(ardrone_protocol::kStateCommandAck); }, 2.0));
+    send(encoder.ctrl(ardrone_protocol::kCtrlAck));
+    ASSERT_TRUE(waitFor([](const NavdataPacket& p) { return !p.hasState(ardrone_protocol::kStateCommandAck); }, 2.0));
   }
 
-  ardrone_driver::UdpSocket navdata;
-  ardrone_driver::UdpSocket at;
+  ardrone_protocol::UdpSocket navdata;
+  ardrone_protocol::UdpSocket at;
   Endpoint navdata_ep;
   Endpoint at_ep;
-  ardrone_driver::AtEncoder encoder;
+  ardrone_protocol::AtEncoder encoder;
   int received = 0;
 };
 
@@ -154,16 +154,16 @@ TEST(Emulator, BootstrapThenConfigThenFullNavdataWithValidChecksums)
   client.trigger();
   NavdataPacket p;
   ASSERT_TRUE(client.receive(&p, 2.0));
-  EXPECT_TRUE(p.hasState(ardrone_driver::kStateNavdataBootstrap));
+  EXPECT_TRUE(p.hasState(ardrone_protocol::kStateNavdataBootstrap));
   EXPECT_EQ(p.options_present, 0u) << "bootstrap packets carry no option block";
 
   client.send(client.encoder.config("general:navdata_demo", "FALSE"));
   ASSERT_TRUE(
-      client.waitFor([](const NavdataPacket& q) { return q.hasState(ardrone_driver::kStateCommandAck); }, 2.0, &p));
-  EXPECT_FALSE(p.hasState(ardrone_driver::kStateNavdataBootstrap));
-  client.send(client.encoder.ctrl(ardrone_driver::kCtrlAck));
+      client.waitFor([](const NavdataPacket& q) { return q.hasState(ardrone_protocol::kStateCommandAck); }, 2.0, &p));
+  EXPECT_FALSE(p.hasState(ardrone_protocol::kStateNavdataBootstrap));
+  client.send(client.encoder.ctrl(ardrone_protocol::kCtrlAck));
   ASSERT_TRUE(
-      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
+      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_protocol::kStateCommandAck); }, 2.0));
 
   // 400 full packets (2 s): each decodes with a valid checksum, every block present, sequence
   // increasing. The keep-alive comes every 20 ms; should this process stall for more than 50 ms,
@@ -174,7 +174,7 @@ TEST(Emulator, BootstrapThenConfigThenFullNavdataWithValidChecksums)
       [&](const NavdataPacket& q)
       {
         EXPECT_EQ(q.options_present, kEmulatedNavdataOptions);
-        const bool restarted = q.hasState(ardrone_driver::kStateComWatchdog);
+        const bool restarted = q.hasState(ardrone_protocol::kStateComWatchdog);
         watchdog += restarted ? 1 : 0;
         if (!restarted)
         {
@@ -199,8 +199,8 @@ TEST(Emulator, PcmdOnTheWireBecomesTheSimulatorCommand)
   auto emulator = makeEmulator();
   Client client(*emulator);
   client.configureFullNavdata();
-  ardrone_driver::PcmdArgs a;
-  a.flag = ardrone_driver::kPcmdProgressive;
+  ardrone_protocol::PcmdArgs a;
+  a.flag = ardrone_protocol::kPcmdProgressive;
   a.roll = 0.1f;
   a.pitch = -0.3f;
   a.gaz = -0.2f;
@@ -235,9 +235,9 @@ TEST(Emulator, PcmdOnTheWireBecomesTheSimulatorCommand)
   }
   ASSERT_TRUE(checked);
   ASSERT_TRUE(client.waitFor([](const NavdataPacket& q)
-                             { return q.demo && (q.demo->ctrl_state >> 16) == ardrone_driver::kCtrlTransTakeoff; },
+                             { return q.demo && (q.demo->ctrl_state >> 16) == ardrone_protocol::kCtrlTransTakeoff; },
                              2.0));
-  EXPECT_EQ(emulator->status().last_pcmd.flag, ardrone_driver::kPcmdProgressive);
+  EXPECT_EQ(emulator->status().last_pcmd.flag, ardrone_protocol::kPcmdProgressive);
 }
 
 TEST(Emulator, ComWatchdogBitAfter50msOfSilenceAndTheSequenceRestarts)
@@ -254,7 +254,7 @@ TEST(Emulator, ComWatchdogBitAfter50msOfSilenceAndTheSequenceRestarts)
   uint32_t restart_sequence = 0;
   while (seconds(t0) < 0.15)
   {
-    if (client.receive(&p, 0.05) && p.hasState(ardrone_driver::kStateComWatchdog) && !tripped)
+    if (client.receive(&p, 0.05) && p.hasState(ardrone_protocol::kStateComWatchdog) && !tripped)
     {
       tripped = true;
       restart_sequence = p.sequence;
@@ -265,7 +265,7 @@ TEST(Emulator, ComWatchdogBitAfter50msOfSilenceAndTheSequenceRestarts)
   EXPECT_TRUE(emulator->status().com_watchdog);
   // Traffic again: the bit clears.
   ASSERT_TRUE(
-      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_driver::kStateComWatchdog); }, 1.0));
+      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_protocol::kStateComWatchdog); }, 1.0));
   EXPECT_GE(emulator->status().firmware.com_watchdog_events, 1u);
 }
 
@@ -287,9 +287,9 @@ TEST(Emulator, PaveH264StreamDecodesTo640x360PicturesOfTheRender)
                                });
   Emulator& e = *emulator;
 
-  ardrone_driver::TcpClient tcp;
-  ASSERT_TRUE(tcp.connect(ardrone_driver::makeEndpoint("127.0.0.1", e.videoPort()), 2.0)) << tcp.lastError();
-  ardrone_driver::PaveParser parser;
+  ardrone_protocol::TcpClient tcp;
+  ASSERT_TRUE(tcp.connect(ardrone_protocol::makeEndpoint("127.0.0.1", e.videoPort()), 2.0)) << tcp.lastError();
+  ardrone_protocol::PaveParser parser;
   ardrone_driver::VideoDecoder decoder;
   std::vector<uint8_t> buffer(1 << 16);
   int images = 0, idr = 0, p_frames = 0;
@@ -304,11 +304,11 @@ TEST(Emulator, PaveH264StreamDecodesTo640x360PicturesOfTheRender)
       continue;
     }
     parser.feed(buffer.data(), size);
-    ardrone_driver::PaveFrame frame;
+    ardrone_protocol::PaveFrame frame;
     while (parser.next(frame))
     {
-      const ardrone_driver::PaveHeader& h = frame.header;
-      EXPECT_EQ(h.video_codec, ardrone_driver::kPaveCodecMpeg4Avc);
+      const ardrone_protocol::PaveHeader& h = frame.header;
+      EXPECT_EQ(h.video_codec, ardrone_protocol::kPaveCodecMpeg4Avc);
       EXPECT_EQ(h.header_size, 64);
       EXPECT_EQ(h.encoded_width, 640);
       EXPECT_EQ(h.encoded_height, 368);
@@ -317,10 +317,10 @@ TEST(Emulator, PaveH264StreamDecodesTo640x360PicturesOfTheRender)
       EXPECT_EQ(h.payload_size, frame.payload.size());
       if (first)
       {
-        EXPECT_EQ(h.frame_type, ardrone_driver::kPaveFrameIdr) << "a new client starts with an IDR";
+        EXPECT_EQ(h.frame_type, ardrone_protocol::kPaveFrameIdr) << "a new client starts with an IDR";
         first = false;
       }
-      if (h.frame_type == ardrone_driver::kPaveFrameIdr)
+      if (h.frame_type == ardrone_protocol::kPaveFrameIdr)
       {
         ++idr;
         EXPECT_GT(h.header1_size, 4) << "IDR frames carry the SPS";
@@ -331,7 +331,7 @@ TEST(Emulator, PaveH264StreamDecodesTo640x360PicturesOfTheRender)
       }
       else
       {
-        EXPECT_EQ(h.frame_type, ardrone_driver::kPaveFrameP);
+        EXPECT_EQ(h.frame_type, ardrone_protocol::kPaveFrameP);
         EXPECT_EQ(h.header1_size, 0);
         ++p_frames;
       }
@@ -387,16 +387,16 @@ TEST(Emulator, CodecFpsCapsTheStreamRate)
     const std::string ids = client.encoder.configIds(ses, usr, app);
     client.send(ids + client.encoder.config(kv.first, kv.second));
     ASSERT_TRUE(
-        client.waitFor([](const NavdataPacket& q) { return q.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
-    client.send(client.encoder.ctrl(ardrone_driver::kCtrlAck));
+        client.waitFor([](const NavdataPacket& q) { return q.hasState(ardrone_protocol::kStateCommandAck); }, 2.0));
+    client.send(client.encoder.ctrl(ardrone_protocol::kCtrlAck));
     ASSERT_TRUE(
-        client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_driver::kStateCommandAck); }, 2.0));
+        client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_protocol::kStateCommandAck); }, 2.0));
   }
   ASSERT_EQ(emulator->status().firmware.config_rejected, 0u) << emulator->status().last_config_rejection;
 
-  ardrone_driver::TcpClient tcp;
-  ASSERT_TRUE(tcp.connect(ardrone_driver::makeEndpoint("127.0.0.1", emulator->videoPort()), 2.0));
-  ardrone_driver::PaveParser parser;
+  ardrone_protocol::TcpClient tcp;
+  ASSERT_TRUE(tcp.connect(ardrone_protocol::makeEndpoint("127.0.0.1", emulator->videoPort()), 2.0));
+  ardrone_protocol::PaveParser parser;
   std::vector<uint32_t> stamps_ms, numbers;
   std::vector<uint8_t> buffer(1 << 16);
   const Clock::time_point t0 = Clock::now();
@@ -408,7 +408,7 @@ TEST(Emulator, CodecFpsCapsTheStreamRate)
       continue;
     }
     parser.feed(buffer.data(), size);
-    ardrone_driver::PaveFrame frame;
+    ardrone_protocol::PaveFrame frame;
     while (parser.next(frame))
     {
       stamps_ms.push_back(frame.header.timestamp_ms);
@@ -427,10 +427,10 @@ TEST(Emulator, ControlPortSendsTheConfigurationDumpOnCtrl4)
 {
   auto emulator = makeEmulator();
   Client client(*emulator);
-  ardrone_driver::TcpClient tcp;
-  ASSERT_TRUE(tcp.connect(ardrone_driver::makeEndpoint("127.0.0.1", emulator->controlPort()), 2.0));
+  ardrone_protocol::TcpClient tcp;
+  ASSERT_TRUE(tcp.connect(ardrone_protocol::makeEndpoint("127.0.0.1", emulator->controlPort()), 2.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  client.send(client.encoder.ctrl(ardrone_driver::kCtrlConfigGet));
+  client.send(client.encoder.ctrl(ardrone_protocol::kCtrlConfigGet));
   std::string dump;
   std::vector<uint8_t> buffer(4096);
   const Clock::time_point t0 = Clock::now();
@@ -443,8 +443,8 @@ TEST(Emulator, ControlPortSendsTheConfigurationDumpOnCtrl4)
     }
   }
   ASSERT_NE(dump.find('\0'), std::string::npos) << "the dump ends with a NUL byte";
-  EXPECT_EQ(ardrone_driver::findConfigValue(dump, "general:num_version_soft"), "2.4.8");
-  EXPECT_EQ(ardrone_driver::findConfigValue(dump, "video:video_channel"), "1");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "general:num_version_soft"), "2.4.8");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "video:video_channel"), "1");
   EXPECT_EQ(emulator->status().config_dumps_sent, 1u);
 }
 
@@ -467,9 +467,9 @@ TEST(Emulator, LinkDownSilencesEveryPortUntilItReturns)
 
   emulator->setLinkUp(true);
   ASSERT_TRUE(client.receive(&p, 1.0)) << "navdata resumes to the known client";
-  EXPECT_TRUE(p.hasState(ardrone_driver::kStateComWatchdog));
+  EXPECT_TRUE(p.hasState(ardrone_protocol::kStateComWatchdog));
   ASSERT_TRUE(
-      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_driver::kStateComWatchdog); }, 1.0));
+      client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_protocol::kStateComWatchdog); }, 1.0));
 }
 
 // ardrone_driver's DroneLink (the driver node's protocol logic) against the emulator: the whole
@@ -491,7 +491,7 @@ TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
     {
       next_tick += std::chrono::milliseconds(30);
       const ardrone_driver::DroneLink::TickOutput out = link.tick(now);
-      for (const std::string& d : ardrone_driver::packDatagrams(out.commands))
+      for (const std::string& d : ardrone_protocol::packDatagrams(out.commands))
       {
         client.send(d);
       }
@@ -505,7 +505,7 @@ TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
         break;
       }
     }
-    uint8_t buffer[ardrone_driver::kNavdataMaxBytes];
+    uint8_t buffer[ardrone_protocol::kNavdataMaxBytes];
     size_t size = 0;
     Endpoint from;
     if (client.navdata.receive(buffer, sizeof(buffer), size, from, 0.005) == IoResult::kData)

@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "ardrone_driver/at_commands.h"
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/navdata.h"
 #include "ardrone_sim/emulator/firmware.h"
 #include "ardrone_sim/emulator/navdata_composer.h"
 
@@ -20,9 +20,9 @@ namespace ardrone_sim
 {
 namespace
 {
-using ardrone_driver::AtEncoder;
-using ardrone_driver::NavdataPacket;
-using ardrone_driver::NavdataStatus;
+using ardrone_protocol::AtEncoder;
+using ardrone_protocol::NavdataPacket;
+using ardrone_protocol::NavdataStatus;
 
 constexpr double kStep = 0.005;
 constexpr double kRadToMdeg = 180000.0 / M_PI;
@@ -41,7 +41,7 @@ struct Rig
     p.noise.enabled = noise;
     sim = std::make_unique<Simulator>(p, gymWorld());
     firmware = std::make_unique<DroneFirmware>(sim.get(), EmulatorParams());
-    firmware->onNavdataDatagram(ardrone_driver::kNavdataTrigger, 4, navdata_client, now);
+    firmware->onNavdataDatagram(ardrone_protocol::kNavdataTrigger, 4, navdata_client, now);
   }
 
   void at(const std::string& commands)
@@ -87,23 +87,23 @@ struct Rig
   void fullNavdata()
   {
     at(encoder.config("general:navdata_demo", "FALSE"));
-    at(encoder.ctrl(ardrone_driver::kCtrlAck));
+    at(encoder.ctrl(ardrone_protocol::kCtrlAck));
   }
 
   std::unique_ptr<Simulator> sim;
   std::unique_ptr<DroneFirmware> firmware;
   AtEncoder encoder;
-  ardrone_driver::Endpoint navdata_client = ardrone_driver::makeEndpoint("127.0.0.1", 40000);
-  ardrone_driver::Endpoint at_client = ardrone_driver::makeEndpoint("127.0.0.1", 40001);
+  ardrone_protocol::Endpoint navdata_client = ardrone_protocol::makeEndpoint("127.0.0.1", 40000);
+  ardrone_protocol::Endpoint at_client = ardrone_protocol::makeEndpoint("127.0.0.1", 40001);
   double now = 0.0;
   bool start = false;
-  ardrone_driver::PcmdArgs pcmd = ardrone_driver::hoverPcmd();
+  ardrone_protocol::PcmdArgs pcmd = ardrone_protocol::hoverPcmd();
 };
 
 NavdataPacket decode(const std::vector<uint8_t>& bytes)
 {
   NavdataPacket p;
-  EXPECT_EQ(ardrone_driver::decodeNavdata(bytes.data(), bytes.size(), p), NavdataStatus::kOk);
+  EXPECT_EQ(ardrone_protocol::decodeNavdata(bytes.data(), bytes.size(), p), NavdataStatus::kOk);
   return p;
 }
 
@@ -134,9 +134,9 @@ TEST(Firmware, BootstrapUntilNavdataDemoIsWrittenThenFullNavdataEveryStep)
       continue;
     }
     ++packets;
-    EXPECT_EQ(out.navdata.size(), ardrone_driver::kNavdataMinBytes);  // header + checksum only
+    EXPECT_EQ(out.navdata.size(), ardrone_protocol::kNavdataMinBytes);  // header + checksum only
     const NavdataPacket p = decode(out.navdata);
-    EXPECT_TRUE(p.hasState(ardrone_driver::kStateNavdataBootstrap));
+    EXPECT_TRUE(p.hasState(ardrone_protocol::kStateNavdataBootstrap));
     EXPECT_EQ(p.options_present, 0u);
   }
   EXPECT_EQ(packets, 2);  // one packet per 13 steps in bootstrap
@@ -148,9 +148,9 @@ TEST(Firmware, BootstrapUntilNavdataDemoIsWrittenThenFullNavdataEveryStep)
     FirmwareOutput out = rig.step();
     ASSERT_FALSE(out.navdata.empty()) << "full navdata must come every 5 ms step";
     const NavdataPacket p = decode(out.navdata);
-    EXPECT_FALSE(p.hasState(ardrone_driver::kStateNavdataBootstrap));
-    EXPECT_FALSE(p.hasState(ardrone_driver::kStateNavdataDemo));
-    EXPECT_TRUE(p.hasState(ardrone_driver::kStateCommandAck));
+    EXPECT_FALSE(p.hasState(ardrone_protocol::kStateNavdataBootstrap));
+    EXPECT_FALSE(p.hasState(ardrone_protocol::kStateNavdataDemo));
+    EXPECT_TRUE(p.hasState(ardrone_protocol::kStateCommandAck));
     EXPECT_EQ(p.options_present, kEmulatedNavdataOptions);
     EXPECT_GT(p.sequence, last_sequence);
     last_sequence = p.sequence;
@@ -165,11 +165,11 @@ TEST(Firmware, DemoModeSendsTheSelectedBlocksAt15Hz)
   EXPECT_GE(packets.size(), 15u);
   EXPECT_LE(packets.size(), 16u);
   const NavdataPacket p = decode(packets.back());
-  EXPECT_TRUE(p.hasState(ardrone_driver::kStateNavdataDemo));
-  EXPECT_EQ(p.options_present, (1u << ardrone_driver::kTagDemo) | (1u << ardrone_driver::kTagVisionDetect));
+  EXPECT_TRUE(p.hasState(ardrone_protocol::kStateNavdataDemo));
+  EXPECT_EQ(p.options_present, (1u << ardrone_protocol::kTagDemo) | (1u << ardrone_protocol::kTagVisionDetect));
 
-  const uint32_t mask = (1u << ardrone_driver::kTagDemo) | (1u << ardrone_driver::kTagRawMeasures) |
-                        (1u << ardrone_driver::kTagAltitude) | (1u << 14);  // 14 (vision_perf) is not emulated
+  const uint32_t mask = (1u << ardrone_protocol::kTagDemo) | (1u << ardrone_protocol::kTagRawMeasures) |
+                        (1u << ardrone_protocol::kTagAltitude) | (1u << 14);  // 14 (vision_perf) is not emulated
   rig.at(rig.encoder.config("general:navdata_options", std::to_string(mask)));
   EXPECT_EQ(decode(rig.fly(0.2).back()).options_present, mask & kEmulatedNavdataOptions);
 }
@@ -178,17 +178,17 @@ TEST(Firmware, ConfigSetsTheAckBitUntilCtrl5)
 {
   Rig rig;
   rig.fullNavdata();
-  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck));
+  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck));
   rig.at(rig.encoder.config("control:altitude_max", "2500"));
-  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck));
+  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck));
   rig.at(rig.encoder.comwdg());
-  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck)) << "only CTRL 5 clears it";
-  rig.at(rig.encoder.ctrl(ardrone_driver::kCtrlAck));
-  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck));
+  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck)) << "only CTRL 5 clears it";
+  rig.at(rig.encoder.ctrl(ardrone_protocol::kCtrlAck));
+  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck));
 
   // A refused value is acknowledged too (the drone answers the command, not the value).
   rig.at(rig.encoder.config("control:no_such_key", "1"));
-  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck));
+  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck));
   EXPECT_EQ(rig.firmware->counters().config_rejected, 1u);
   EXPECT_NE(rig.firmware->lastConfigRejection().find("unknown key"), std::string::npos);
   EXPECT_EQ(rig.firmware->config().get("control:altitude_max"), "2500");
@@ -198,8 +198,8 @@ TEST(Firmware, ConfigSetsTheAckBitUntilCtrl5)
 TEST(Firmware, PcmdFractionsBecomeTheSimulatorCommand)
 {
   Rig rig;
-  ardrone_driver::PcmdArgs a;
-  a.flag = ardrone_driver::kPcmdProgressive;
+  ardrone_protocol::PcmdArgs a;
+  a.flag = ardrone_protocol::kPcmdProgressive;
   a.roll = -0.25f;  // bank left
   a.pitch = -0.5f;  // nose down: forward
   a.gaz = 0.3f;
@@ -218,7 +218,7 @@ TEST(Firmware, PcmdFractionsBecomeTheSimulatorCommand)
   rig.at(rig.encoder.pcmdMag(a));
   EXPECT_NEAR(rig.sim->command().forward, -1.0, 1e-12);
 
-  rig.at(rig.encoder.pcmd(ardrone_driver::hoverPcmd()));
+  rig.at(rig.encoder.pcmd(ardrone_protocol::hoverPcmd()));
   EXPECT_TRUE(rig.sim->command().hover);
   EXPECT_EQ(rig.sim->command().forward, 0.0);
 }
@@ -226,18 +226,18 @@ TEST(Firmware, PcmdFractionsBecomeTheSimulatorCommand)
 TEST(Firmware, SequenceNumbersMustGrowAndOneResets)
 {
   Rig rig;
-  ardrone_driver::PcmdArgs forward;
-  forward.flag = ardrone_driver::kPcmdProgressive;
+  ardrone_protocol::PcmdArgs forward;
+  forward.flag = ardrone_protocol::kPcmdProgressive;
   forward.pitch = -0.2f;
   AtEncoder late(10);
   rig.at(late.pcmd(forward));  // seq 10
   EXPECT_FALSE(rig.sim->command().hover);
   AtEncoder stale(5);
-  rig.at(stale.pcmd(ardrone_driver::hoverPcmd()));  // seq 5 <= 10: ignored
+  rig.at(stale.pcmd(ardrone_protocol::hoverPcmd()));  // seq 5 <= 10: ignored
   EXPECT_FALSE(rig.sim->command().hover);
   EXPECT_EQ(rig.firmware->counters().at_stale_commands, 1u);
   AtEncoder restart(1);
-  rig.at(restart.pcmd(ardrone_driver::hoverPcmd()));  // seq 1 resets the counter
+  rig.at(restart.pcmd(ardrone_protocol::hoverPcmd()));  // seq 1 resets the counter
   EXPECT_TRUE(rig.sim->command().hover);
   rig.at(restart.pcmd(forward));  // seq 2 is now above the last one
   EXPECT_FALSE(rig.sim->command().hover);
@@ -252,12 +252,12 @@ TEST(Firmware, RefTakesOffOnTheStartEdgeLandsOnStartZeroAndTogglesEmergencyOnce)
   rig.fly(0.1);
   EXPECT_EQ(rig.sim->truth().flight_state, FlightState::kTakingOff);
   const NavdataPacket taking_off = decode(nextPacket(&rig));
-  EXPECT_EQ(taking_off.demo->ctrl_state >> 16, ardrone_driver::kCtrlTransTakeoff);
+  EXPECT_EQ(taking_off.demo->ctrl_state >> 16, ardrone_protocol::kCtrlTransTakeoff);
   rig.fly(4.0);
   const NavdataPacket hovering = decode(rig.fly(0.05).back());
   EXPECT_EQ(rig.sim->truth().flight_state, FlightState::kHovering);
-  EXPECT_TRUE(hovering.hasState(ardrone_driver::kStateFlying));
-  EXPECT_EQ(hovering.demo->ctrl_state, static_cast<uint32_t>(ardrone_driver::kCtrlHovering) << 16);
+  EXPECT_TRUE(hovering.hasState(ardrone_protocol::kStateFlying));
+  EXPECT_EQ(hovering.demo->ctrl_state, static_cast<uint32_t>(ardrone_protocol::kCtrlHovering) << 16);
   EXPECT_NEAR(hovering.demo->altitude_mm, 800, 30);
   EXPECT_EQ(rig.firmware->counters().takeoffs, 1u);
 
@@ -276,7 +276,7 @@ TEST(Firmware, RefTakesOffOnTheStartEdgeLandsOnStartZeroAndTogglesEmergencyOnce)
     rig.step();
   }
   EXPECT_EQ(rig.sim->truth().flight_state, FlightState::kEmergency);
-  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateEmergency));
+  EXPECT_TRUE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateEmergency));
   rig.at(rig.encoder.ref(false, false));
   rig.at(rig.encoder.ref(false, true));
   EXPECT_EQ(rig.sim->truth().flight_state, FlightState::kLanded);
@@ -287,8 +287,8 @@ TEST(Firmware, ComWatchdogAfter50msRestartsTheSequenceAndHovers)
 {
   Rig rig;
   rig.fullNavdata();
-  ardrone_driver::PcmdArgs forward;
-  forward.flag = ardrone_driver::kPcmdProgressive;
+  ardrone_protocol::PcmdArgs forward;
+  forward.flag = ardrone_protocol::kPcmdProgressive;
   forward.pitch = -0.3f;
   rig.at(rig.encoder.pcmd(forward));
   const double last_at = rig.now;
@@ -298,7 +298,7 @@ TEST(Firmware, ComWatchdogAfter50msRestartsTheSequenceAndHovers)
   {
     const NavdataPacket p = decode(nextPacket(&rig, 1));
     const double silent = rig.now - last_at;
-    if (!p.hasState(ardrone_driver::kStateComWatchdog))
+    if (!p.hasState(ardrone_protocol::kStateComWatchdog))
     {
       EXPECT_FALSE(tripped) << "the bit stays until AT traffic resumes";
       EXPECT_LE(silent, 0.05 + 1e-6);
@@ -319,7 +319,7 @@ TEST(Firmware, ComWatchdogAfter50msRestartsTheSequenceAndHovers)
   EXPECT_FALSE(rig.firmware->comLost());
   rig.at(rig.encoder.comwdg());
   const NavdataPacket back = decode(nextPacket(&rig, 1));
-  EXPECT_FALSE(back.hasState(ardrone_driver::kStateComWatchdog));
+  EXPECT_FALSE(back.hasState(ardrone_protocol::kStateComWatchdog));
   EXPECT_EQ(back.sequence, sequence + 1);
 }
 
@@ -335,21 +335,21 @@ TEST(Firmware, ComLostAfterTheComWatchdogTimeLandsAndSetsBit13)
     rig.step();
   }
   NavdataPacket p = decode(nextPacket(&rig, 1));
-  EXPECT_TRUE(p.hasState(ardrone_driver::kStateComWatchdog));
-  EXPECT_FALSE(p.hasState(ardrone_driver::kStateComLost));
-  EXPECT_EQ(p.demo->ctrl_state, (static_cast<uint32_t>(ardrone_driver::kCtrlHovering) << 16) | 8u);
+  EXPECT_TRUE(p.hasState(ardrone_protocol::kStateComWatchdog));
+  EXPECT_FALSE(p.hasState(ardrone_protocol::kStateComLost));
+  EXPECT_EQ(p.demo->ctrl_state, (static_cast<uint32_t>(ardrone_protocol::kCtrlHovering) << 16) | 8u);
   for (int i = 0; i < 400; ++i)  // past general:com_watchdog = 2 s
   {
     rig.step();
   }
   p = decode(nextPacket(&rig, 1));
-  EXPECT_TRUE(p.hasState(ardrone_driver::kStateComLost));
+  EXPECT_TRUE(p.hasState(ardrone_protocol::kStateComLost));
   EXPECT_EQ(rig.sim->truth().flight_state, FlightState::kLanding);
   EXPECT_EQ(rig.firmware->counters().com_lost_events, 1u);
   rig.at(rig.encoder.comwdg());
   p = decode(nextPacket(&rig, 1));
-  EXPECT_FALSE(p.hasState(ardrone_driver::kStateComLost));
-  EXPECT_FALSE(p.hasState(ardrone_driver::kStateComWatchdog));
+  EXPECT_FALSE(p.hasState(ardrone_protocol::kStateComLost));
+  EXPECT_FALSE(p.hasState(ardrone_protocol::kStateComWatchdog));
 }
 
 TEST(Firmware, NavdataIsTheInverseOfTheDriversConversions)
@@ -358,7 +358,7 @@ TEST(Firmware, NavdataIsTheInverseOfTheDriversConversions)
   rig.fullNavdata();
   rig.start = true;
   rig.fly(4.0);
-  rig.pcmd.flag = ardrone_driver::kPcmdProgressive;
+  rig.pcmd.flag = ardrone_protocol::kPcmdProgressive;
   rig.pcmd.pitch = -0.4f;
   rig.pcmd.roll = 0.2f;
   rig.pcmd.yaw = -0.3f;
@@ -375,7 +375,7 @@ TEST(Firmware, NavdataIsTheInverseOfTheDriversConversions)
   EXPECT_GT(p.demo->vx_mm_s, 200.0f) << "flying forward";
   EXPECT_NEAR(p.demo->altitude_mm * 1e-3, s.altitude_m, 1e-3);
   EXPECT_EQ(p.demo->battery_percent, static_cast<uint32_t>(std::lround(s.battery_percent)));
-  EXPECT_EQ(p.demo->ctrl_state >> 16, ardrone_driver::kCtrlFlying);
+  EXPECT_EQ(p.demo->ctrl_state >> 16, ardrone_protocol::kCtrlFlying);
   const double g = 9.80665;
   EXPECT_NEAR(p.phys_measures->phys_accs_mg[0] * 1e-3 * g, s.linear_acceleration_mps2.x(), tol);
   EXPECT_NEAR(-p.phys_measures->phys_accs_mg[1] * 1e-3 * g, s.linear_acceleration_mps2.y(), tol);
@@ -464,11 +464,11 @@ TEST(Firmware, MulticonfigKeysNeedTheActiveIds)
 TEST(Firmware, ForeignMalformedAndOverlongDatagramsAreCountedAndIgnored)
 {
   Rig rig;
-  rig.at(rig.encoder.pcmd(ardrone_driver::hoverPcmd()));
-  const std::string forward = AtEncoder(100).pcmd(ardrone_driver::cmdVelToPcmd({0.5, 0, 0, 0, 0, 0}));
-  const ardrone_driver::Endpoint other_port = ardrone_driver::makeEndpoint("127.0.0.1", 40999);
+  rig.at(rig.encoder.pcmd(ardrone_protocol::hoverPcmd()));
+  const std::string forward = AtEncoder(100).pcmd(ardrone_protocol::cmdVelToPcmd({0.5, 0, 0, 0, 0, 0}));
+  const ardrone_protocol::Endpoint other_port = ardrone_protocol::makeEndpoint("127.0.0.1", 40999);
   rig.firmware->onAtDatagram(reinterpret_cast<const uint8_t*>(forward.data()), forward.size(), other_port, rig.now);
-  const ardrone_driver::Endpoint other_host = ardrone_driver::makeEndpoint("10.0.0.9", 40001);
+  const ardrone_protocol::Endpoint other_host = ardrone_protocol::makeEndpoint("10.0.0.9", 40001);
   rig.firmware->onAtDatagram(reinterpret_cast<const uint8_t*>(forward.data()), forward.size(), other_host, rig.now);
   EXPECT_TRUE(rig.sim->command().hover);
   EXPECT_EQ(rig.firmware->counters().at_foreign_datagrams, 2u);
@@ -477,23 +477,23 @@ TEST(Firmware, ForeignMalformedAndOverlongDatagramsAreCountedAndIgnored)
   rig.at(std::string(1500, 'A'));
   EXPECT_EQ(rig.firmware->counters().at_malformed_datagrams, 2u);
   EXPECT_TRUE(rig.sim->command().hover);
-  rig.at(AtEncoder(200).pcmd(ardrone_driver::cmdVelToPcmd({0.5, 0, 0, 0, 0, 0})) + "AT*JUNK\r");
+  rig.at(AtEncoder(200).pcmd(ardrone_protocol::cmdVelToPcmd({0.5, 0, 0, 0, 0, 0})) + "AT*JUNK\r");
   EXPECT_FALSE(rig.sim->command().hover) << "the valid command of a partly malformed datagram is kept";
 }
 
 TEST(Firmware, ConfigDumpListsTheKeysAndEndsWithNul)
 {
   Rig rig;
-  rig.at(rig.encoder.ctrl(ardrone_driver::kCtrlConfigGet));
+  rig.at(rig.encoder.ctrl(ardrone_protocol::kCtrlConfigGet));
   EXPECT_EQ(rig.firmware->takeConfigDumpRequests(), 1);
   EXPECT_EQ(rig.firmware->takeConfigDumpRequests(), 0);
   const std::string dump = rig.firmware->configDump();
   ASSERT_FALSE(dump.empty());
   EXPECT_EQ(dump.back(), '\0');
-  EXPECT_EQ(ardrone_driver::findConfigValue(dump, "general:num_version_soft"), "2.4.8");
-  EXPECT_EQ(ardrone_driver::findConfigValue(dump, "general:ardrone_name"), "ardrone_emulator");
-  EXPECT_EQ(ardrone_driver::findConfigValue(dump, "video:video_codec"), "129");
-  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_driver::kStateCommandAck)) << "CTRL 4 is no CONFIG";
+  EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "general:num_version_soft"), "2.4.8");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "general:ardrone_name"), "ardrone_emulator");
+  EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "video:video_codec"), "129");
+  EXPECT_FALSE(decode(nextPacket(&rig)).hasState(ardrone_protocol::kStateCommandAck)) << "CTRL 4 is no CONFIG";
 }
 
 }  // namespace

@@ -14,6 +14,9 @@ namespace
 {
 constexpr double kDt = 0.005;
 constexpr double kDeg = M_PI / 180.0;
+// theta_max of eq. 18: the simulator's default euler_angle_max, the drone's largest accepted value
+// 0.52 rad (docs/PROTOCOL.md §3.2), about the paper's 30 deg.
+const double kThetaMaxDeg = MotionParams().euler_angle_max_rad / kDeg;
 
 PilotCommand tilt(double forward, double left = 0.0)
 {
@@ -59,8 +62,9 @@ TEST(MotionModel, DefaultsAreThePapersValues)
   EXPECT_NEAR(p.mass_kg / 12.0 * (0.525 * 0.525 + 0.115 * 0.115), p.inertia_kgm2.x(), 1e-4);
   EXPECT_NEAR(p.mass_kg / 12.0 * (0.515 * 0.515 + 0.115 * 0.115), p.inertia_kgm2.y(), 1e-4);
   EXPECT_NEAR(p.mass_kg / 12.0 * (0.525 * 0.525 + 0.515 * 0.515), p.inertia_kgm2.z(), 1e-4);
-  // Eq. 18 with theta_max = 30 deg.
-  EXPECT_NEAR(p.steadyVelocity(0.25), 0.2967 * 0.25 * 30.0, 1e-9);
+  // Eq. 18 with theta_max = 0.52 rad.
+  EXPECT_DOUBLE_EQ(p.euler_angle_max_rad, 0.52);
+  EXPECT_NEAR(p.steadyVelocity(0.25), 0.2967 * 0.25 * kThetaMaxDeg, 1e-9);
 }
 
 // Table 1 / eq. 18: after a long pulse the forward speed is within 5% of 0.2967 s theta_max and
@@ -72,7 +76,7 @@ TEST(MotionModel, SteadyVelocityFollowsEquation18AndPitchTheAngleOfAttack)
     MotionModel m = airborne();
     run(&m, tilt(s), 8.0);
     const double v = m.state().headingVelocity().x();
-    const double v_eq18 = 0.2967 * s * 30.0;
+    const double v_eq18 = 0.2967 * s * kThetaMaxDeg;
     EXPECT_NEAR(v, v_eq18, 0.05 * v_eq18) << "s = " << s;
     EXPECT_NEAR(m.state().pitch_rad, 0.057 * v, 0.5 * kDeg) << "s = " << s;
     EXPECT_GT(m.state().pitch_rad, 0.0) << "forward flight is nose down (REP-103 positive pitch)";
@@ -86,7 +90,7 @@ TEST(MotionModel, LateralCommandRollsAndFliesLeft)
   MotionModel m = airborne();
   run(&m, tilt(0.0, 0.1), 8.0);
   const double v = m.state().headingVelocity().y();
-  EXPECT_NEAR(v, 0.2967 * 0.1 * 30.0, 0.05 * 0.89);
+  EXPECT_NEAR(v, 0.2967 * 0.1 * kThetaMaxDeg, 0.05 * 0.89);
   EXPECT_NEAR(m.state().roll_rad, -0.057 * v, 1e-9);
   EXPECT_GT(m.state().position_m.y(), 3.0);
 }
@@ -98,10 +102,10 @@ TEST(MotionModel, Figure9PulseResponse)
 {
   const double s = 0.15;
   MotionModel m = airborne();
-  const double v_target = 0.2967 * s * 30.0;
+  const double v_target = 0.2967 * s * kThetaMaxDeg;
   run(&m, tilt(s), 0.5);
   const double v_half = m.state().headingVelocity().x();
-  const double slope_real = 9.80665 * std::tan(s * 30.0 * kDeg);
+  const double slope_real = 9.80665 * std::tan(s * kThetaMaxDeg * kDeg);
   EXPECT_NEAR(v_half / 0.5, slope_real, 0.05 * slope_real);
   run(&m, tilt(s), 1.5);
   EXPECT_LT(m.state().headingVelocity().x(), 0.97 * v_target) << "not a step: the plateau comes later";
@@ -139,7 +143,7 @@ TEST(MotionModel, CommandsAreInTheHeadingFrame)
   MotionModel m = airborne(MotionParams(), M_PI / 2.0);
   run(&m, tilt(0.1), 5.0);
   EXPECT_NEAR(m.state().velocity_mps.x(), 0.0, 1e-9);
-  EXPECT_NEAR(m.state().velocity_mps.y(), 0.2967 * 0.1 * 30.0, 0.02);
+  EXPECT_NEAR(m.state().velocity_mps.y(), 0.2967 * 0.1 * kThetaMaxDeg, 0.02);
   EXPECT_NEAR(m.state().bodyVelocity().x(), m.state().headingVelocity().x(), 0.01);
 }
 

@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/pave.h"
 #include "ardrone_sim/camera.h"
 #include "ardrone_sim/emulator/video_stream.h"
 #include "ardrone_sim/simulator.h"
@@ -104,7 +104,7 @@ RoundTrip encodeAndDecode(const std::vector<cv::Mat>& pictures, const std::vecto
   params.gop_frames = 30;
   params.bitrate_kbps = 2000;
   H264Encoder encoder(params);
-  ardrone_driver::PaveParser parser;
+  ardrone_protocol::PaveParser parser;
   ardrone_driver::VideoDecoder decoder;
   RoundTrip r;
   uint64_t position = 0;
@@ -116,12 +116,12 @@ RoundTrip encodeAndDecode(const std::vector<cv::Mat>& pictures, const std::vecto
     const std::vector<uint8_t> bytes = paveFrame(f, static_cast<uint32_t>(i), static_cast<uint32_t>(i * 66), position);
     position += f.annexb.size();
     parser.feed(bytes.data(), bytes.size());
-    ardrone_driver::PaveFrame frame;
+    ardrone_protocol::PaveFrame frame;
     EXPECT_TRUE(parser.next(frame));
     EXPECT_EQ(frame.header.frame_number, i);
     EXPECT_EQ(frame.header.timestamp_ms, i * 66);
     r.first_types.push_back(frame.header.frame_type);
-    if (frame.header.frame_type == ardrone_driver::kPaveFrameIdr)
+    if (frame.header.frame_type == ardrone_protocol::kPaveFrameIdr)
     {
       ++r.idr;
       EXPECT_GT(frame.header.header1_size, 0);
@@ -168,10 +168,10 @@ TEST(H264Stream, RenderedFloorSurvivesEncodingInPave)
   ASSERT_EQ(pictures.size(), 45u);
   const RoundTrip r = encodeAndDecode(pictures, {40});
   EXPECT_EQ(r.decoded, 45);
-  EXPECT_EQ(r.first_types[0], ardrone_driver::kPaveFrameIdr);
-  EXPECT_EQ(r.first_types[1], ardrone_driver::kPaveFrameP);
-  EXPECT_EQ(r.first_types[30], ardrone_driver::kPaveFrameIdr) << "GOP of 30";
-  EXPECT_EQ(r.first_types[40], ardrone_driver::kPaveFrameIdr) << "forced IDR";
+  EXPECT_EQ(r.first_types[0], ardrone_protocol::kPaveFrameIdr);
+  EXPECT_EQ(r.first_types[1], ardrone_protocol::kPaveFrameP);
+  EXPECT_EQ(r.first_types[30], ardrone_protocol::kPaveFrameIdr) << "GOP of 30";
+  EXPECT_EQ(r.first_types[40], ardrone_protocol::kPaveFrameIdr) << "forced IDR";
   EXPECT_EQ(r.idr, 3);
   EXPECT_EQ(r.p, 42);
   EXPECT_GT(r.min_psnr, 28.0);

@@ -13,7 +13,7 @@
 
 namespace ardrone_autopilot
 {
-// DriveCommand -> cmd_vel (ardrone_autonomy semantics, ardrone_protocol.md 7.3): linear.x =
+// DriveCommand -> cmd_vel (ardrone_autonomy semantics, docs/PROTOCOL.md §7.3): linear.x =
 // tilt_forward, linear.y = tilt_left, linear.z = climb, angular.z = turn_left. A hover command is
 // the all-zero Twist; any other command carries angular.x = 1, the driver's "no auto-hover" flag
 // (the drone ignores its value), so a zero tilt is flown as zero tilt and never as hover.

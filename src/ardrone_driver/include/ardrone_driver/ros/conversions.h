@@ -12,8 +12,8 @@
 #include <sensor_msgs/MagneticField.h>
 #include <sensor_msgs/Range.h>
 
-#include "ardrone_driver/navdata.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/navdata.h"
 
 namespace ardrone_driver
 {
@@ -24,29 +24,30 @@ constexpr double kGravity = 9.80665;
 // y left, z up; counter-clockwise positive): y, z, pitch and yaw change sign, as in ardrone_autonomy.
 
 // Every decoded field in SI units (see ardrone_msgs/Navdata.msg).
-ardrone_msgs::Navdata toNavdataMsg(const NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id);
+ardrone_msgs::Navdata toNavdataMsg(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp,
+                                   const std::string& frame_id);
 
 // Onboard attitude as orientation (roll, pitch, yaw of the demo block), phys gyros in rad/s and
 // phys accels in m/s^2 (REP-103 body axes), covariance = diag(stddev^2). Returns false without a
 // demo block. Without phys_measures (demo mode) the rates and accelerations are marked absent
 // (covariance[0] = -1).
-bool toImuMsg(const NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
+bool toImuMsg(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
               const std::array<double, 3>& orientation_stddev_rad, const std::array<double, 3>& gyro_stddev_rad_s,
               const std::array<double, 3>& accel_stddev_m_s2, sensor_msgs::Imu& out);
 
 // Demo vx, vy, vz in m/s, REP-103. The drone estimates them in its horizontal (heading) frame;
 // they are published in base_link as ardrone_autonomy does, exact for a level drone. The angular
 // part is unknown: zero with variance 1e6.
-bool toVelocityMsg(const NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
+bool toVelocityMsg(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
                    const std::array<double, 3>& stddev_m_s, geometry_msgs::TwistWithCovarianceStamped& out);
 
 // Raw sonar altitude (altitude block altitude_raw, else raw_measures alt_temp_raw), m.
-bool toRangeMsg(const NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
+bool toRangeMsg(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
                 double field_of_view_rad, double min_range_m, double max_range_m, sensor_msgs::Range& out);
 
 // magneto_raw (mG, body axes) in tesla, REP-103 axes; covariance unknown (zeros). AR.Drone 2.0 only.
-bool toMagneticFieldMsg(const NavdataPacket& packet, const ros::Time& stamp, const std::string& frame_id,
-                        sensor_msgs::MagneticField& out);
+bool toMagneticFieldMsg(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp,
+                        const std::string& frame_id, sensor_msgs::MagneticField& out);
 
 // rgb8 Image; the pixel buffer is moved out of `image` (no copy).
 void toImageMsg(DecodedImage& image, const ros::Time& stamp, const std::string& frame_id, sensor_msgs::Image& out);

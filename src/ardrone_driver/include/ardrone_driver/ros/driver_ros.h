@@ -23,9 +23,9 @@
 
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/net.h"
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/net.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -50,7 +50,7 @@ private:
     uint64_t connects = 0;
     uint64_t unlabelled = 0;  // images before the video channel was acknowledged
     uint64_t udp_datagrams = 0;
-    std::array<uint64_t, static_cast<size_t>(PaveError::kCount)> pave_errors{};
+    std::array<uint64_t, static_cast<size_t>(ardrone_protocol::PaveError::kCount)> pave_errors{};
     std::array<uint64_t, static_cast<size_t>(VideoDecodeStatus::kCount)> decode{};
     bool connected = false;
   };
@@ -68,11 +68,11 @@ private:
   void videoTcpLoop();
   void videoUdpLoop();
   void controlLoop();
-  void handleFrame(const PaveFrame& frame, VideoDecoder& decoder);
-  void publishNavdata(const NavdataPacket& packet, const ros::Time& stamp);
+  void handleFrame(const ardrone_protocol::PaveFrame& frame, VideoDecoder& decoder);
+  void publishNavdata(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp);
   void publishImage(DecodedImage& image, const ros::Time& stamp);
   void logEvents(const std::vector<LinkEvent>& events);
-  void copyVideoCounters(const PaveParser& parser, const VideoDecoder& decoder);
+  void copyVideoCounters(const ardrone_protocol::PaveParser& parser, const VideoDecoder& decoder);
 
   void cmdVelCallback(const geometry_msgs::TwistConstPtr& msg);
   void takeoffCallback(const std_msgs::EmptyConstPtr& msg);
@@ -94,10 +94,10 @@ private:
   ros::NodeHandle pnh_;
   DriverParams params_;
   std::chrono::steady_clock::time_point start_;
-  Endpoint navdata_ep_;
-  Endpoint at_ep_;
-  Endpoint video_ep_;
-  Endpoint control_ep_;
+  ardrone_protocol::Endpoint navdata_ep_;
+  ardrone_protocol::Endpoint at_ep_;
+  ardrone_protocol::Endpoint video_ep_;
+  ardrone_protocol::Endpoint control_ep_;
 
   std::mutex mutex_;  // guards link_, battery_, firmware_, drone_name_
   DroneLink link_;
@@ -105,8 +105,8 @@ private:
   std::string firmware_;
   std::string drone_name_;
 
-  UdpSocket navdata_socket_;
-  UdpSocket at_socket_;
+  ardrone_protocol::UdpSocket navdata_socket_;
+  ardrone_protocol::UdpSocket at_socket_;
 
   std::mutex video_mutex_;  // guards video_
   VideoCounters video_;

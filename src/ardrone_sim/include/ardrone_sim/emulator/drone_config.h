@@ -7,7 +7,7 @@
 
 namespace ardrone_sim
 {
-// Category of a configuration key (ardrone_protocol.md 3.1): COMMON keys are global; the others
+// Category of a configuration key (docs/PROTOCOL.md §3.1): COMMON keys are global; the others
 // live in the active multiconfig ids (application, user profile, session).
 enum class ConfigCategory
 {

@@ -38,9 +38,9 @@ struct EmulatorStatus
   bool com_lost = false;
   FlightState flight_state = FlightState::kLanded;
   int video_channel = 1;
-  std::optional<ardrone_driver::Endpoint> navdata_client;
-  std::optional<ardrone_driver::Endpoint> at_client;
-  ardrone_driver::PcmdArgs last_pcmd;
+  std::optional<ardrone_protocol::Endpoint> navdata_client;
+  std::optional<ardrone_protocol::Endpoint> at_client;
+  ardrone_protocol::PcmdArgs last_pcmd;
   uint32_t last_pcmd_sequence = 0;
   uint64_t at_parse_errors = 0;
   // Pacing of the simulation thread (wall clock).
@@ -66,7 +66,7 @@ struct EmulatorStatus
 };
 
 // The fake AR.Drone 2.0 on the network: the Simulator at wall-clock rate behind DroneFirmware,
-// with the drone's sockets (ardrone_protocol.md 1.1), bound on params.bind_ip:
+// with the drone's sockets (docs/PROTOCOL.md §1.1), bound on params.bind_ip:
 //  - the drone thread: every 5 ms step of wall time, reads the AT (UDP) and navdata-port (UDP)
 //    datagrams that arrived, steps the firmware and sends the navdata packet that is due; the
 //    time between steps is spent waiting on both sockets, so a command is applied within 5 ms;

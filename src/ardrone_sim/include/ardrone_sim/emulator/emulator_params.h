@@ -12,7 +12,7 @@ namespace ardrone_sim
 {
 // What the emulated drone does once it has heard no AT command for general:com_watchdog seconds
 // (state bit 13, COM_LOST). The SDK comments say the firmware lands; hovering is kept as an
-// option because the 2.x behaviour is unverified (ardrone_protocol.md 1.4).
+// option because the 2.x behaviour is unverified (docs/PROTOCOL.md §1.4).
 enum class ComLostAction
 {
   kLand,
@@ -20,8 +20,8 @@ enum class ComLostAction
 };
 
 // The protocol emulator's own parameters (the `emulator:` section of the node's parameters; see
-// src/ardrone_sim/config/emulator.yaml for every key). Ports are the drone's (ardrone_protocol.md
-// 1.1); 0 binds an ephemeral port (tests), whose number Emulator reports after start().
+// src/ardrone_sim/config/emulator.yaml for every key). Ports are the drone's (docs/PROTOCOL.md
+// §1.1); 0 binds an ephemeral port (tests), whose number Emulator reports after start().
 struct EmulatorParams
 {
   std::string bind_ip = "127.0.0.1";

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/at_commands.h"
-#include "ardrone_driver/net.h"
+#include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/net.h"
 #include "ardrone_sim/emulator/drone_config.h"
 #include "ardrone_sim/emulator/emulator_params.h"
 #include "ardrone_sim/simulator.h"
@@ -54,7 +54,7 @@ DroneConfig defaultDroneConfig(const SimParams& sim, const EmulatorParams& param
 
 // The AR.Drone 2.0 firmware over the Simulator: the protocol logic between the sockets and the
 // model, on explicit time (seconds of a monotonic clock), not thread-safe.
-//  - AT (ardrone_protocol.md 1.5, 2): every datagram parsed with ardrone_driver's AtParser;
+//  - AT (docs/PROTOCOL.md §1.5, 2): every datagram parsed with ardrone_driver's AtParser;
 //    malformed ones counted; only the controlling client is obeyed (the first AT sender, on the
 //    navdata client's address; released after general:com_watchdog of silence); sequence rule:
 //    a command whose number is not above the last one is ignored, number 1 resets. REF take-off
@@ -62,7 +62,7 @@ DroneConfig defaultDroneConfig(const SimParams& sim, const EmulatorParams& param
 //    PCMD_MAG fractions of euler_angle_max / control_vz_max / control_yaw (flag bit 0 clear =
 //    hover); FTRIM, CALIB (flying only), CONFIG (+ CONFIG_IDS), COMWDG, CTRL 4/5/6, LED, ANIM.
 //  - CONFIG sets the ACK bit 6 until AT*CTRL=5; the value is applied when valid (ranges of
-//    ardrone_protocol.md 3.2), keys outside COMMON need AT*CONFIG_IDS with the active ids once a
+//    docs/PROTOCOL.md §3.2), keys outside COMMON need AT*CONFIG_IDS with the active ids once a
 //    custom session is active, video_codec and codec_fps are writable in a session only.
 //  - Navdata: bootstrap packets (bit 11, header only) until general:navdata_demo is written, then
 //    demo (every demo_subsampling steps, blocks of general:navdata_options) or full (every 5 ms
@@ -77,10 +77,10 @@ public:
   // std::invalid_argument for bad params.
   DroneFirmware(Simulator* sim, const EmulatorParams& params);
 
-  void onAtDatagram(const uint8_t* data, size_t size, const ardrone_driver::Endpoint& from, double now_s);
+  void onAtDatagram(const uint8_t* data, size_t size, const ardrone_protocol::Endpoint& from, double now_s);
   // Any datagram on the navdata port (01 00 00 00, or any small payload) starts the stream to its
   // sender.
-  void onNavdataDatagram(const uint8_t* data, size_t size, const ardrone_driver::Endpoint& from, double now_s);
+  void onNavdataDatagram(const uint8_t* data, size_t size, const ardrone_protocol::Endpoint& from, double now_s);
   // One simulation step at wall time now_s: watchdogs, Simulator::step(), the packet if due.
   FirmwareOutput step(double now_s);
 
@@ -108,7 +108,7 @@ public:
   {
     return last_rejection_;
   }
-  // The state word of the last step (ardrone_protocol.md 4.2).
+  // The state word of the last step (docs/PROTOCOL.md §4.2).
   uint32_t state() const
   {
     return state_;
@@ -141,16 +141,16 @@ public:
   {
     return com_lost_;
   }
-  const std::optional<ardrone_driver::Endpoint>& navdataClient() const
+  const std::optional<ardrone_protocol::Endpoint>& navdataClient() const
   {
     return navdata_client_;
   }
-  const std::optional<ardrone_driver::Endpoint>& atClient() const
+  const std::optional<ardrone_protocol::Endpoint>& atClient() const
   {
     return at_owner_;
   }
   // The last PCMD / PCMD_MAG received and its sequence number (0: none yet).
-  const ardrone_driver::PcmdArgs& lastPcmd() const
+  const ardrone_protocol::PcmdArgs& lastPcmd() const
   {
     return pcmd_;
   }
@@ -161,15 +161,15 @@ public:
   // video:codec_fps, and the encoder bitrate the configuration asks for (kbit/s).
   int codecFps() const;
   int videoBitrateKbps() const;
-  const ardrone_driver::AtParser& parser() const
+  const ardrone_protocol::AtParser& parser() const
   {
     return parser_;
   }
 
 private:
-  void execute(const ardrone_driver::AtCommand& cmd, double now_s);
+  void execute(const ardrone_protocol::AtCommand& cmd, double now_s);
   void handleRef(uint32_t input);
-  void handlePcmd(const ardrone_driver::PcmdArgs& args, uint32_t sequence, double now_s);
+  void handlePcmd(const ardrone_protocol::PcmdArgs& args, uint32_t sequence, double now_s);
   void handleConfig(const std::string& key, const std::string& value);
   // Validates and applies one value; returns "" or the reason for refusing it.
   std::string applyConfig(const std::string& key, const std::string& value, std::string* stored);
@@ -181,12 +181,12 @@ private:
   Simulator* sim_;
   EmulatorParams params_;
   DroneConfig config_;
-  ardrone_driver::AtParser parser_;
+  ardrone_protocol::AtParser parser_;
   FirmwareCounters counters_;
   std::string last_rejection_;
 
-  std::optional<ardrone_driver::Endpoint> at_owner_;
-  std::optional<ardrone_driver::Endpoint> navdata_client_;
+  std::optional<ardrone_protocol::Endpoint> at_owner_;
+  std::optional<ardrone_protocol::Endpoint> navdata_client_;
   bool have_at_sequence_ = false;
   uint32_t last_at_sequence_ = 0;
   bool ever_commanded_ = false;
@@ -195,7 +195,7 @@ private:
 
   bool ref_start_ = false;
   bool ref_select_ = false;
-  ardrone_driver::PcmdArgs pcmd_;
+  ardrone_protocol::PcmdArgs pcmd_;
   uint32_t pcmd_sequence_ = 0;
   double pcmd_drone_time_s_ = 0.0;
 

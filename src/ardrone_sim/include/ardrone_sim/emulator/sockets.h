@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ardrone_driver/net.h"
+#include "ardrone_protocol/net.h"
 
 namespace ardrone_sim
 {
@@ -15,7 +15,7 @@ class TcpConnection
 {
 public:
   TcpConnection() = default;
-  explicit TcpConnection(int fd, const ardrone_driver::Endpoint& peer);
+  explicit TcpConnection(int fd, const ardrone_protocol::Endpoint& peer);
   ~TcpConnection();
   TcpConnection(TcpConnection&& other) noexcept;
   TcpConnection& operator=(TcpConnection&& other) noexcept;
@@ -30,7 +30,7 @@ public:
   {
     return fd_;
   }
-  const ardrone_driver::Endpoint& peer() const
+  const ardrone_protocol::Endpoint& peer() const
   {
     return peer_;
   }
@@ -43,7 +43,7 @@ public:
 
 private:
   int fd_ = -1;
-  ardrone_driver::Endpoint peer_;
+  ardrone_protocol::Endpoint peer_;
 };
 
 // A listening TCP socket with a poll()-based accept.
@@ -88,8 +88,8 @@ public:
     return fd_;
   }
   // Reads one waiting datagram (truncated to capacity); false when none is waiting.
-  bool receive(uint8_t* buffer, size_t capacity, size_t* size, ardrone_driver::Endpoint* from);
-  bool sendTo(const ardrone_driver::Endpoint& to, const uint8_t* data, size_t size);
+  bool receive(uint8_t* buffer, size_t capacity, size_t* size, ardrone_protocol::Endpoint* from);
+  bool sendTo(const ardrone_protocol::Endpoint& to, const uint8_t* data, size_t size);
   void close();
 
 private:

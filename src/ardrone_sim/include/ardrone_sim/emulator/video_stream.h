@@ -14,7 +14,7 @@
 namespace ardrone_sim
 {
 // The AR.Drone 2.0 live stream (video:video_codec 129, H264_360P): 640x360 displayed, encoded as
-// 640x368 (whole macroblocks), as the PaVE header announces (ardrone_protocol.md 5.1, 5.3).
+// 640x368 (whole macroblocks), as the PaVE header announces (docs/PROTOCOL.md §5.1, 5.3).
 constexpr int kStreamWidthPx = 640;
 constexpr int kStreamHeightPx = 360;
 constexpr int kStreamEncodedHeightPx = 368;
@@ -114,7 +114,7 @@ private:
   uint64_t frames_ = 0;
 };
 
-// One PaVE frame (ardrone_protocol.md 5.1) around an encoded picture: signature, version 2, codec
+// One PaVE frame (docs/PROTOCOL.md §5.1) around an encoded picture: signature, version 2, codec
 // 4 (H.264), 64-byte header, 640x368 encoded / 640x360 displayed, frame number, timestamp in ms of
 // the drone clock, frame type IDR (1) or P (3), SPS/PPS sizes, stream id 1 (H264_360p), the stream
 // byte position of the payload.

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/at_commands.h"
+#include "ardrone_protocol/at_commands.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
 TEST(FloatBits, MatchesTheProtocolTable)
 {
-  // ardrone_protocol.md 1.5.
+  // docs/PROTOCOL.md §1.5.
   EXPECT_EQ(floatAsInt32(-0.8f), -1085485875);
   EXPECT_EQ(floatAsInt32(0.5f), 1056964608);
   EXPECT_EQ(floatAsInt32(-0.5f), -1090519040);
@@ -276,4 +276,4 @@ TEST(Ids, Crc32AndLedMapping)
 }
 
 }  // namespace
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

@@ -1,5 +1,5 @@
-#ifndef ARDRONE_DRIVER_AT_COMMANDS_H
-#define ARDRONE_DRIVER_AT_COMMANDS_H
+#ifndef ARDRONE_PROTOCOL_AT_COMMANDS_H
+#define ARDRONE_PROTOCOL_AT_COMMANDS_H
 
 #include <array>
 #include <cstddef>
@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // IEEE-754 bit pattern of a float32 reinterpreted as int32, the way AT commands carry floats
-// (ardrone_protocol.md 1.5): -0.8f -> -1085485875.
+// (docs/PROTOCOL.md §1.5): -0.8f -> -1085485875.
 int32_t floatAsInt32(float value);
 // Inverse of floatAsInt32.
 float int32AsFloat(int32_t bits);
 
-// AT*REF input word (ardrone_protocol.md 2.2): the SDK's always-set base bits, plus START
+// AT*REF input word (docs/PROTOCOL.md §2.2): the SDK's always-set base bits, plus START
 // (take off / stay flying) and SELECT (emergency toggle).
 constexpr uint32_t kRefBase = 0x11540000u;
 constexpr uint32_t kRefSelectBit = 1u << 8;
@@ -26,18 +26,18 @@ constexpr uint32_t refWord(bool start, bool select)
   return kRefBase | (start ? kRefStartBit : 0u) | (select ? kRefSelectBit : 0u);
 }
 
-// AT*PCMD flag bits (ardrone_protocol.md 2.3).
+// AT*PCMD flag bits (docs/PROTOCOL.md §2.3).
 constexpr int32_t kPcmdProgressive = 1 << 0;
 constexpr int32_t kPcmdCombinedYaw = 1 << 1;
 constexpr int32_t kPcmdMagneto = 1 << 2;
 
-// AT*CTRL modes (ardrone_protocol.md 2.4).
+// AT*CTRL modes (docs/PROTOCOL.md §2.4).
 constexpr int kCtrlNoControl = 0;
 constexpr int kCtrlConfigGet = 4;
 constexpr int kCtrlAck = 5;
 constexpr int kCtrlCustomConfigGet = 6;
 
-// Maximum AT datagram size; a longer datagram is rejected whole by the drone (ardrone_protocol.md 1.5).
+// Maximum AT datagram size; a longer datagram is rejected whole by the drone (docs/PROTOCOL.md §1.5).
 constexpr size_t kMaxAtDatagramBytes = 1024;
 
 // Progressive command: every value is a fraction in [-1, 1] of the drone's configured maximum
@@ -55,7 +55,7 @@ struct PcmdArgs
   float psi_accuracy = 0.0f;
 };
 
-// A geometry_msgs/Twist as ardrone_autonomy reads it (ardrone_protocol.md 7.3), without ROS types.
+// A geometry_msgs/Twist as ardrone_autonomy reads it (docs/PROTOCOL.md §7.3), without ROS types.
 struct VelocityCommand
 {
   double linear_x = 0.0;
@@ -69,10 +69,19 @@ struct VelocityCommand
 // True when every field of the command is finite.
 bool isFinite(const VelocityCommand& cmd);
 
+// The hover threshold of ardrone_autonomy's cmd_vel (docs/PROTOCOL.md §7.3): a component counts as
+// zero when its magnitude is strictly below 1e-6.
+constexpr double kHoverEpsilon = 1e-6;
+
+// The hover rule, the one both the driver and the emulator's simulator apply: auto-hover when
+// |linear.x|, |linear.y|, |linear.z| and |angular.z| are all < kHoverEpsilon and angular.x and
+// angular.y are exactly zero (a non-zero angular.x or .y asks for zero tilt without hover).
+bool isHoverCommand(const VelocityCommand& cmd);
+
 // ardrone_autonomy's cmd_vel -> PCMD mapping: each field clamped to [-1, 1]; roll = -linear.y,
-// pitch = -linear.x, gaz = linear.z, yaw = -angular.z; hover (flag 0, all zero) when linear.x/y/z and
-// angular.z are within 1e-6 of zero and angular.x and angular.y are exactly zero; otherwise flag 1
-// (progressive, combined yaw off). The caller must reject non-finite commands first (isFinite).
+// pitch = -linear.x, gaz = linear.z, yaw = -angular.z; hover (flag 0, all zero) under
+// isHoverCommand(); otherwise flag 1 (progressive, combined yaw off). The caller must reject
+// non-finite commands first (isFinite).
 PcmdArgs cmdVelToPcmd(const VelocityCommand& cmd);
 
 // A hover PCMD (flag 0, zero tilt and rates).
@@ -99,7 +108,7 @@ public:
   std::string comwdg();
   // AT*CTRL=seq,mode,0
   std::string ctrl(int mode);
-  // LED animation id (ardrone_protocol.md 2.5), frequency in Hz (sent as float bits), duration in s.
+  // LED animation id (docs/PROTOCOL.md §2.5), frequency in Hz (sent as float bits), duration in s.
   std::string led(int animation, float frequency_hz, int duration_s);
   // Flight animation id and duration in ms.
   std::string anim(int animation, int duration_ms);
@@ -202,6 +211,6 @@ uint32_t crc32(const std::string& text);
 // 8 lowercase hex digits, the multiconfig id format.
 std::string toConfigId(uint32_t value);
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_AT_COMMANDS_H
+#endif  // ARDRONE_PROTOCOL_AT_COMMANDS_H

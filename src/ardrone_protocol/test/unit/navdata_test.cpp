@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/navdata.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
 std::vector<uint8_t> readFile(const std::string& name)
 {
-  std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/" + name, std::ios::binary);
+  std::ifstream in(std::string(ARDRONE_PROTOCOL_TEST_DATA) + "/" + name, std::ios::binary);
   EXPECT_TRUE(in.good()) << "missing test data " << name;
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
@@ -466,4 +466,4 @@ TEST(NavdataTime, EncodesElevenBitSecondsAndTwentyOneBitMicroseconds)
 }
 
 }  // namespace
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

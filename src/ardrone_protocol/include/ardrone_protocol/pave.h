@@ -1,15 +1,15 @@
-#ifndef ARDRONE_DRIVER_PAVE_H
-#define ARDRONE_DRIVER_PAVE_H
+#ifndef ARDRONE_PROTOCOL_PAVE_H
+#define ARDRONE_PROTOCOL_PAVE_H
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // PaVE ("Parrot Video Encapsulation") framing of the AR.Drone 2.0 video stream over TCP
-// (ardrone_protocol.md 5.1): a header of header_size bytes (64, sometimes 68), then payload_size
+// (docs/PROTOCOL.md §5.1): a header of header_size bytes (64, sometimes 68), then payload_size
 // bytes of codec data (H.264 Annex B for codec 4).
 constexpr uint32_t kPaveSignature = 0x45566150u;  // "PaVE" read as little-endian int32
 constexpr size_t kPaveMinHeaderBytes = 64;
@@ -144,6 +144,6 @@ bool parsePaveHeader(const uint8_t* data, size_t size, PaveHeader& out);
 // header.extra, zero-padded) and payload_size set to payload's length. For emulators and tests.
 std::vector<uint8_t> encodePaveFrame(const PaveHeader& header, const uint8_t* payload, size_t payload_size);
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_PAVE_H
+#endif  // ARDRONE_PROTOCOL_PAVE_H

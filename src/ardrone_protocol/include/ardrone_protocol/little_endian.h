@@ -1,9 +1,9 @@
-#ifndef ARDRONE_DRIVER_LITTLE_ENDIAN_H
-#define ARDRONE_DRIVER_LITTLE_ENDIAN_H
+#ifndef ARDRONE_PROTOCOL_LITTLE_ENDIAN_H
+#define ARDRONE_PROTOCOL_LITTLE_ENDIAN_H
 
 #include <cstdint>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // Little-endian loads and stores of the AR.Drone's wire formats (navdata, PaVE), independent of
 // the host's byte order and alignment.
@@ -32,6 +32,6 @@ inline void storeU32(uint8_t* p, uint32_t v)
   }
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_LITTLE_ENDIAN_H
+#endif  // ARDRONE_PROTOCOL_LITTLE_ENDIAN_H

@@ -1,4 +1,4 @@
-#include "ardrone_driver/at_commands.h"
+#include "ardrone_protocol/at_commands.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
@@ -191,13 +191,16 @@ PcmdArgs hoverPcmd()
   return PcmdArgs{};
 }
 
+bool isHoverCommand(const VelocityCommand& cmd)
+{
+  return std::fabs(cmd.linear_x) < kHoverEpsilon && std::fabs(cmd.linear_y) < kHoverEpsilon &&
+         std::fabs(cmd.linear_z) < kHoverEpsilon && std::fabs(cmd.angular_z) < kHoverEpsilon && cmd.angular_x == 0.0 &&
+         cmd.angular_y == 0.0;
+}
+
 PcmdArgs cmdVelToPcmd(const VelocityCommand& cmd)
 {
-  constexpr double kHoverEps = 1e-6;
-  const bool hover = std::fabs(cmd.linear_x) < kHoverEps && std::fabs(cmd.linear_y) < kHoverEps &&
-                     std::fabs(cmd.linear_z) < kHoverEps && std::fabs(cmd.angular_z) < kHoverEps &&
-                     cmd.angular_x == 0.0 && cmd.angular_y == 0.0;
-  if (hover)
+  if (isHoverCommand(cmd))
   {
     return hoverPcmd();
   }
@@ -521,7 +524,7 @@ int ledServiceTypeToAnimation(int service_type)
 
 int flightAnimationDefaultDurationMs(int animation)
 {
-  // MAYDAY_TIMEOUT of the SDK (ardrone_protocol.md 2.5).
+  // MAYDAY_TIMEOUT of the SDK (docs/PROTOCOL.md §2.5).
   static constexpr int kDurations[20] = {1000, 1000, 1000, 1000, 1000, 1000, 5000, 5000, 2000, 5000,
                                          5000, 5000, 5000, 5000, 5000, 5000, 15,   15,   15,   15};
   if (animation < 0 || animation >= 20)
@@ -552,4 +555,4 @@ std::string toConfigId(uint32_t value)
   return std::string(buf);
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

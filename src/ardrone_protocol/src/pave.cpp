@@ -1,13 +1,13 @@
-#include "ardrone_driver/pave.h"
+#include "ardrone_protocol/pave.h"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
-#include "ardrone_driver/little_endian.h"
+#include "ardrone_protocol/little_endian.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
@@ -244,4 +244,4 @@ bool PaveParser::next(PaveFrame& out)
   }
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

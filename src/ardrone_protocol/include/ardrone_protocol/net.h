@@ -1,11 +1,11 @@
-#ifndef ARDRONE_DRIVER_NET_H
-#define ARDRONE_DRIVER_NET_H
+#ifndef ARDRONE_PROTOCOL_NET_H
+#define ARDRONE_PROTOCOL_NET_H
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // An IPv4 address and port (host byte order).
 struct Endpoint
@@ -93,6 +93,6 @@ private:
   std::string last_error_;
 };
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_NET_H
+#endif  // ARDRONE_PROTOCOL_NET_H

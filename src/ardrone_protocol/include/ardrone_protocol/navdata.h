@@ -1,5 +1,5 @@
-#ifndef ARDRONE_DRIVER_NAVDATA_H
-#define ARDRONE_DRIVER_NAVDATA_H
+#ifndef ARDRONE_PROTOCOL_NAVDATA_H
+#define ARDRONE_PROTOCOL_NAVDATA_H
 
 #include <array>
 #include <cstddef>
@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
-// Navdata packet framing (ardrone_protocol.md 4.1). All values little-endian, packed.
+// Navdata packet framing (docs/PROTOCOL.md §4.1). All values little-endian, packed.
 constexpr uint32_t kNavdataMagic = 0x55667788u;
-// Accepted as node-ar-drone does; its origin is unverified (ardrone_protocol.md 4.1).
+// Accepted as node-ar-drone does; its origin is unverified (docs/PROTOCOL.md §4.1).
 constexpr uint32_t kNavdataMagicAlt = 0x55667789u;
 constexpr size_t kNavdataHeaderBytes = 16;
 constexpr size_t kNavdataChecksumBlockBytes = 8;
@@ -22,7 +22,7 @@ constexpr uint16_t kNavdataChecksumTag = 0xFFFF;
 constexpr uint16_t kNavdataFirstFirmwareSpecificTag = 27;
 constexpr uint16_t kNavdataLastFirmwareSpecificTag = 31;
 
-// Drone state word bits (ardrone_protocol.md 4.2).
+// Drone state word bits (docs/PROTOCOL.md §4.2).
 enum StateBit : uint32_t
 {
   kStateFlying = 1u << 0,
@@ -61,7 +61,7 @@ enum StateBit : uint32_t
 // Name of state bit 0..31 (snake_case, for diagnostics).
 const char* stateBitName(int bit);
 
-// Option tags (ardrone_protocol.md 4.3).
+// Option tags (docs/PROTOCOL.md §4.3).
 enum NavdataTag : uint16_t
 {
   kTagDemo = 0,
@@ -93,7 +93,7 @@ enum NavdataTag : uint16_t
   kTagWifi = 26,
 };
 
-// ctrl_state major states (ardrone_protocol.md 4.4): ctrl_state >> 16.
+// ctrl_state major states (docs/PROTOCOL.md §4.4): ctrl_state >> 16.
 enum CtrlState : uint16_t
 {
   kCtrlDefault = 0,
@@ -334,7 +334,7 @@ struct NavdataVision
   float psi_capture_rad = 0.0f;
   int32_t altitude_capture = 0;
   // Drone clock in ms: the real capture holds 362969 next to an option-1 time of 362.979 s, so
-  // this field is not in the 11/21-bit format of option 1 that ardrone_protocol.md 4.5 suggests.
+  // this field is not in the 11/21-bit format of option 1 that docs/PROTOCOL.md §4.5 suggests.
   uint32_t time_capture_ms = 0;
   std::array<float, 3> body_v_mm_s{};
   float delta_phi = 0.0f;
@@ -608,7 +608,7 @@ struct NavdataStats
 // (firmware-appended fields) is decoded from its prefix. On failure `out` is left unspecified.
 NavdataStatus decodeNavdata(const uint8_t* data, size_t size, NavdataPacket& out, NavdataStats* stats = nullptr);
 
-// Decoder plus the sequence rules (ardrone_protocol.md 1.4, 4.1): a packet whose sequence number
+// Decoder plus the sequence rules (docs/PROTOCOL.md §1.4, 4.1): a packet whose sequence number
 // is not above the last accepted one is dropped, unless it carries the com-watchdog bit, after
 // which the drone restarts its counter, so the expected sequence resets; a bootstrap packet
 // numbered below the last one (a rebooted drone) resets it too.
@@ -644,6 +644,6 @@ size_t navdataBlockFieldBytes(uint16_t tag);
 // The unsigned 32-bit sum of the bytes, the navdata checksum.
 uint32_t navdataChecksum(const uint8_t* data, size_t size);
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_NAVDATA_H
+#endif  // ARDRONE_PROTOCOL_NAVDATA_H

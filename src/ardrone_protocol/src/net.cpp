@@ -1,4 +1,4 @@
-#include "ardrone_driver/net.h"
+#include "ardrone_protocol/net.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -13,7 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
@@ -275,4 +275,4 @@ IoResult TcpClient::receive(uint8_t* buffer, size_t capacity, size_t& size, doub
   return IoResult::kData;
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

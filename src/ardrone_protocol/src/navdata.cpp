@@ -1,12 +1,12 @@
-#include "ardrone_driver/navdata.h"
+#include "ardrone_protocol/navdata.h"
 
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
-#include "ardrone_driver/little_endian.h"
+#include "ardrone_protocol/little_endian.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
@@ -589,4 +589,4 @@ size_t navdataBlockFieldBytes(uint16_t tag)
   }
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
