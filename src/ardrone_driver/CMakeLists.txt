@@ -134,4 +134,31 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
   add_dependencies(driver_rostest ${PROJECT_NAME}_node)
   add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
+
+  # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
+  find_package(ardrone_emulator REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  set(ARDRONE_DRIVER_EMULATOR_DEFINITIONS ARDRONE_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  foreach(unit emulator video_stream)
+    catkin_add_gtest(driver_${unit}_test test/emulator/${unit}_test.cpp)
+    target_link_libraries(driver_${unit}_test ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
+    target_include_directories(driver_${unit}_test SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
+    target_compile_options(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+    target_compile_definitions(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  endforeach()
+  add_rostest(test/emulator/emulator_flight.test DEPENDENCIES ${PROJECT_NAME}_node)
+
+  # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
+  # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).
+  add_executable(bench_emulator bench/bench_emulator.cpp)
+  target_link_libraries(bench_emulator ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
+  target_include_directories(bench_emulator SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
+  target_compile_options(bench_emulator PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  install(TARGETS bench_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(TARGET ardrone_sim_worlds)
+    foreach(t driver_emulator_test driver_video_stream_test bench_emulator)
+      add_dependencies(${t} ardrone_sim_worlds)  # the generated floor textures
+    endforeach()
+  endif()
 endif()

@@ -27,7 +27,9 @@
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
 
+  <test_depend>ardrone_emulator</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>yaml-cpp</test_depend>
 </package>

@@ -6,7 +6,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
-  ardrone_driver
   ardrone_msgs
   ardrone_protocol
   diagnostic_msgs
@@ -27,14 +26,11 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
-find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros
-  CATKIN_DEPENDS ardrone_driver ardrone_msgs ardrone_protocol diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ardrone_msgs ardrone_protocol diagnostic_msgs diagnostic_updater geometry_msgs image_transport nav_msgs
     roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_eigen tf2_ros visual_map xmlrpcpp
   DEPENDS EIGEN3 OpenCV
 )
@@ -80,37 +76,6 @@ add_executable(${PROJECT_NAME}_node src/nodes/ardrone_sim_node.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${ARDRONE_SIM_WARNINGS})
 
-# The AR.Drone 2.0 protocol emulator (ROS-free): the simulator behind the drone's sockets, built on
-# ardrone_driver's protocol core (AT parser, navdata encoder, PaVE) and libavcodec's libx264. Only
-# ardrone_driver_core is linked, not the driver's ROS layer.
-list(FILTER ardrone_driver_LIBRARIES INCLUDE REGEX "ardrone_driver_core")
-if(NOT ardrone_driver_LIBRARIES)
-  message(FATAL_ERROR "${PROJECT_NAME}: ardrone_driver exports no ardrone_driver_core library")
-endif()
-add_library(${PROJECT_NAME}_emulator
-  src/emulator/drone_config.cpp
-  src/emulator/emulator.cpp
-  src/emulator/emulator_params.cpp
-  src/emulator/firmware.cpp
-  src/emulator/navdata_composer.cpp
-  src/emulator/sockets.cpp
-  src/emulator/video_stream.cpp
-)
-target_link_libraries(${PROJECT_NAME}_emulator ${PROJECT_NAME}_core ${ardrone_driver_LIBRARIES} ${ardrone_protocol_LIBRARIES}
-  PkgConfig::LIBAV
-  Threads::Threads)
-target_compile_options(${PROJECT_NAME}_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
-
-# Its ROS node: ground truth, diagnostics and the link switch around the emulator.
-add_library(${PROJECT_NAME}_emulator_ros src/ros/emulator_node.cpp)
-add_dependencies(${PROJECT_NAME}_emulator_ros ${catkin_EXPORTED_TARGETS})
-target_link_libraries(${PROJECT_NAME}_emulator_ros ${PROJECT_NAME}_emulator ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_emulator_ros PRIVATE ${ARDRONE_SIM_WARNINGS})
-
-add_executable(ardrone_emulator_node src/nodes/ardrone_emulator_node.cpp)
-target_link_libraries(ardrone_emulator_node ${PROJECT_NAME}_emulator_ros)
-target_compile_options(ardrone_emulator_node PRIVATE ${ARDRONE_SIM_WARNINGS})
-
 # Floor textures of the shipped worlds, generated deterministically next to their YAML
 # (config/worlds/<world>_floor.png, ignored by git).
 set(ARDRONE_SIM_WORLDS gym concrete)
@@ -134,14 +99,7 @@ target_compile_options(bench_sim_speed PRIVATE ${ARDRONE_SIM_WARNINGS})
 target_compile_definitions(bench_sim_speed PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
 add_dependencies(bench_sim_speed ${PROJECT_NAME}_worlds)
 
-# Benchmark of the emulator over loopback: navdata rate, video fps, encode latency.
-add_executable(bench_emulator bench/bench_emulator.cpp)
-target_link_libraries(bench_emulator ${PROJECT_NAME}_emulator)
-target_compile_options(bench_emulator PRIVATE ${ARDRONE_SIM_WARNINGS})
-target_compile_definitions(bench_emulator PRIVATE ARDRONE_SIM_CONFIG_DIR="${ARDRONE_SIM_CONFIG_DIR}")
-add_dependencies(bench_emulator ${PROJECT_NAME}_worlds)
-
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_emulator_ros ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -149,11 +107,8 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulator ${PROJECT_NAME}_em
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(TARGETS ardrone_emulator_node ${PROJECT_NAME}_node bench_emulator bench_sim_speed
+install(TARGETS ${PROJECT_NAME}_node bench_sim_speed
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-)
-install(DIRECTORY config/
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
 )
 catkin_install_python(PROGRAMS scripts/generate_floor.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -171,21 +126,12 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_dependencies(test_worlds ${PROJECT_NAME}_worlds)
   add_dependencies(test_sim_config ${PROJECT_NAME}_worlds)
-  foreach(unit emulator_config firmware video_stream emulator)
-    catkin_add_gtest(test_${unit} test/unit/${unit}_test.cpp test/unit/test_main.cpp)
-    target_link_libraries(test_${unit} ${PROJECT_NAME}_emulator)
-    target_compile_options(test_${unit} PRIVATE ${ARDRONE_SIM_WARNINGS})
-    target_compile_definitions(test_${unit} PRIVATE ${ARDRONE_SIM_TEST_DEFINITIONS}
-      ARDRONE_SIM_PACKAGE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-  endforeach()
-  add_dependencies(test_emulator_config ${PROJECT_NAME}_worlds)
   catkin_add_gtest(test_conversions test/unit/conversions_test.cpp test/unit/test_main.cpp)
   target_link_libraries(test_conversions ${PROJECT_NAME}_ros)
   target_compile_options(test_conversions PRIVATE ${ARDRONE_SIM_WARNINGS})
 
   find_package(rostest REQUIRED)
   add_rostest(test/ros/sim_contract.test DEPENDENCIES ${PROJECT_NAME}_node)
-  add_rostest(test/ros/emulator_flight.test DEPENDENCIES ardrone_emulator_node ${PROJECT_NAME}_worlds)
 
   catkin_run_tests_target(pytest test_generate_floor pytest-test_generate_floor.xml
     COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test/test_generate_floor.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_generate_floor.xml")

@@ -9,8 +9,7 @@
     section 4.1.1, magnetometer, pressure) and a floor renderer for the bottom and front cameras
     built on visual_map's camera geometry, as the ROS-free library ardrone_sim_core; world files
     with a deterministic floor generator; ardrone_sim_node, which publishes the driver's topics
-    and drives /clock; and ardrone_emulator_node, the same model behind the AR.Drone 2.0 wire
-    protocol (AT commands, navdata, PaVE + H.264 video, control port) for the real driver.
+    and drives /clock. The same model behind the AR.Drone 2.0 wire protocol is ardrone_emulator.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
   <license>BSD</license>
@@ -24,12 +23,10 @@
   <depend>yaml-cpp</depend>
   <depend>visual_map</depend>
 
-  <depend>ardrone_driver</depend>
   <depend>ardrone_msgs</depend>
   <depend>ardrone_protocol</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
-  <depend>ffmpeg</depend>
   <depend>geometry_msgs</depend>
   <depend>image_transport</depend>
   <depend>nav_msgs</depend>

@@ -1,0 +1,191 @@
+#ifndef ARDRONE_EMULATOR_EMULATOR_H
+#define ARDRONE_EMULATOR_EMULATOR_H
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "ardrone_emulator/emulator_params.h"
+#include "ardrone_emulator/firmware.h"
+#include "ardrone_emulator/sockets.h"
+#include "ardrone_emulator/video_stream.h"
+#include "ardrone_sim/simulator.h"
+
+namespace ardrone_emulator
+{
+// A snapshot of the emulator for diagnostics and tests.
+struct EmulatorStatus
+{
+  bool running = false;
+  bool link_up = true;
+  FirmwareCounters firmware;
+  std::string last_config_rejection;
+  uint32_t state = 0;  // navdata state word
+  bool bootstrap = true;
+  bool demo = false;
+  bool com_watchdog = true;
+  bool com_lost = false;
+  ardrone_sim::FlightState flight_state = ardrone_sim::FlightState::kLanded;
+  int video_channel = 1;
+  std::optional<ardrone_protocol::Endpoint> navdata_client;
+  std::optional<ardrone_protocol::Endpoint> at_client;
+  ardrone_protocol::PcmdArgs last_pcmd;
+  uint32_t last_pcmd_sequence = 0;
+  uint64_t at_parse_errors = 0;
+  // Pacing of the simulation thread (wall clock).
+  uint64_t steps = 0;
+  uint64_t pacing_resets = 0;   // fell more than max_lag_s behind: pacing restarted
+  double max_lateness_s = 0.0;  // worst step start after its due time
+  uint64_t navdata_send_errors = 0;
+  // Video (TCP 5555).
+  bool video_connected = false;
+  uint64_t video_connections = 0;
+  uint64_t video_frames_in = 0;       // camera frames delivered by the simulator
+  uint64_t video_frames_sent = 0;     // PaVE frames written to the client
+  uint64_t video_frames_skipped = 0;  // not streamed: no client, link down, codec_fps cap, queue full
+  uint64_t video_idr_frames = 0;
+  uint64_t video_bytes_sent = 0;
+  uint64_t video_encode_errors = 0;
+  double video_encode_ms_mean = 0.0;  // RGB -> PaVE, per frame
+  double video_encode_ms_max = 0.0;
+  double video_latency_ms_mean = 0.0;  // frame delivery by the simulator -> written to the socket
+  // Control (TCP 5559).
+  uint64_t control_connections = 0;
+  uint64_t config_dumps_sent = 0;
+};
+
+// The fake AR.Drone 2.0 on the network: the Simulator at wall-clock rate behind DroneFirmware,
+// with the drone's sockets (docs/PROTOCOL.md §1.1), bound on params.bind_ip:
+//  - the drone thread: every 5 ms step of wall time, reads the AT (UDP) and navdata-port (UDP)
+//    datagrams that arrived, steps the firmware and sends the navdata packet that is due; the
+//    time between steps is spent waiting on both sockets, so a command is applied within 5 ms;
+//  - the video thread: accepts one client on TCP video_port, encodes the delivered frames of the
+//    active camera (H264Encoder, the 640x360 stream picture) and writes them as PaVE frames; a new
+//    client gets an IDR first; frames are skipped above video:codec_fps and when the client is
+//    slower than the camera (latency before completeness, as the SDK's TCP stage);
+//  - the control thread: accepts TCP control_port clients and sends the configuration dump each
+//    AT*CTRL=4 asks for.
+// setLinkUp(false) emulates a Wi-Fi outage: nothing is received (AT and triggers are dropped) or
+// sent on any port while the drone itself keeps flying and its watchdogs run.
+class Emulator
+{
+public:
+  // Takes the simulator. Throws std::invalid_argument for bad params or a non-2.0 simulator.
+  Emulator(std::unique_ptr<ardrone_sim::Simulator> sim, const EmulatorParams& params);
+  ~Emulator();
+  Emulator(const Emulator&) = delete;
+  Emulator& operator=(const Emulator&) = delete;
+
+  // Binds every port (throws std::runtime_error naming the port) and starts the threads.
+  void start();
+  // Stops the threads and closes the sockets (idempotent).
+  void stop();
+
+  void setLinkUp(bool up);
+  bool linkUp() const
+  {
+    return link_up_;
+  }
+
+  // Called by the drone thread after every step, with the lock released; must be quick (the ROS
+  // node publishes the ground truth from it). Set before start().
+  void setStepCallback(std::function<void(const ardrone_sim::DroneState& truth)> callback);
+  // Called by the video thread with each camera frame and the stream picture made of it, before
+  // it is encoded (tests compare decoded pictures with it). Set before start().
+  void setStreamCallback(
+      std::function<void(const ardrone_sim::CameraFrame& frame, const cv::Mat& stream_rgb)> callback);
+
+  // Bound ports (the actual ones when the parameters asked for 0).
+  uint16_t navdataPort() const
+  {
+    return navdata_port_;
+  }
+  uint16_t atPort() const
+  {
+    return at_port_;
+  }
+  uint16_t videoPort() const
+  {
+    return video_port_;
+  }
+  uint16_t controlPort() const
+  {
+    return control_port_;
+  }
+
+  EmulatorStatus status() const;
+  // Runs f(simulator, firmware) under the emulator's lock (between two steps).
+  template <class F>
+  void inspect(F&& f) const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    f(static_cast<const ardrone_sim::Simulator&>(*sim_), static_cast<const DroneFirmware&>(*firmware_));
+  }
+
+private:
+  struct VideoJob
+  {
+    ardrone_sim::CameraFrame frame;
+    double delivered_s = 0.0;  // wall clock (monotonic) when the simulator delivered it
+    int codec_fps = 30;
+    int bitrate_kbps = 2000;
+  };
+
+  double monoNow() const;
+  void droneLoop();
+  void videoLoop();
+  void controlLoop();
+  void readUdp(double now_s);
+
+  EmulatorParams params_;
+  std::unique_ptr<ardrone_sim::Simulator> sim_;
+  std::unique_ptr<DroneFirmware> firmware_;
+  mutable std::mutex mutex_;  // guards sim_, firmware_ and the pacing figures
+
+  UdpPort navdata_socket_;
+  UdpPort at_socket_;
+  TcpListener video_listener_;
+  TcpListener control_listener_;
+  uint16_t navdata_port_ = 0;
+  uint16_t at_port_ = 0;
+  uint16_t video_port_ = 0;
+  uint16_t control_port_ = 0;
+
+  std::atomic<bool> running_{false};
+  std::atomic<bool> link_up_{true};
+  std::vector<std::thread> threads_;
+  std::chrono::steady_clock::time_point start_time_;
+  std::function<void(const ardrone_sim::DroneState&)> step_callback_;
+  std::function<void(const ardrone_sim::CameraFrame&, const cv::Mat&)> stream_callback_;
+
+  uint64_t steps_ = 0;
+  uint64_t pacing_resets_ = 0;
+  double max_lateness_s_ = 0.0;
+  uint64_t navdata_send_errors_ = 0;
+
+  mutable std::mutex video_mutex_;  // guards the queue and the video figures
+  std::condition_variable video_cv_;
+  std::deque<VideoJob> video_queue_;
+  EmulatorStatus video_status_;  // only the video fields are used
+
+  mutable std::mutex control_mutex_;
+  std::condition_variable control_cv_;
+  std::vector<std::string> control_queue_;  // dumps to send
+  uint64_t control_connections_ = 0;
+  uint64_t config_dumps_sent_ = 0;
+};
+
+}  // namespace ardrone_emulator
+
+#endif  // ARDRONE_EMULATOR_EMULATOR_H
