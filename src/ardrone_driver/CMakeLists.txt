@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(ARDRONE_DRIVER_WARNINGS -Wall -Wextra -Werror)
 
 set(ARDRONE_DRIVER_CATKIN_DEPS
+  ardrone_common
   ardrone_msgs
   ardrone_protocol
   camera_info_manager
@@ -20,6 +21,8 @@ set(ARDRONE_DRIVER_CATKIN_DEPS
   tf2_ros
 )
 find_package(catkin REQUIRED COMPONENTS ${ARDRONE_DRIVER_CATKIN_DEPS})
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
@@ -27,6 +30,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
+  DEPENDS EIGEN3 YAML_CPP
 )
 
 # ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
@@ -50,10 +54,19 @@ foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
   endif()
 endforeach()
 add_library(${PROJECT_NAME}_core ${ARDRONE_DRIVER_CORE_SOURCES})
-# Its only suite dependency is ardrone_protocol (ROS-free too): its include directory, not the catkin-wide ones.
+# Its suite dependencies are ROS-free too: ardrone_protocol and ardrone_common's core (the parameter
+# schema). Their include directories only (ardrone_common's exported ones filtered to its own), never
+# the catkin-wide ones.
+# (catkin_lint counts a component's include directory next to the catkin-wide ones as a duplicate;
+# here they go to different targets.)
+#catkin_lint: ignore duplicate_include_path
+set(ARDRONE_DRIVER_CORE_INCLUDES ${ardrone_common_INCLUDE_DIRS})
+list(FILTER ARDRONE_DRIVER_CORE_INCLUDES INCLUDE REGEX "ardrone_common")
+list(APPEND ARDRONE_DRIVER_CORE_INCLUDES ${ardrone_protocol_CORE_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
-target_include_directories(${PROJECT_NAME}_core SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_core PUBLIC ${ardrone_protocol_CORE_LIBRARIES} PRIVATE PkgConfig::LIBAV)
+target_include_directories(${PROJECT_NAME}_core SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC ${ardrone_protocol_CORE_LIBRARIES} ${ardrone_common_CORE_LIBRARIES}
+  yaml-cpp PRIVATE PkgConfig::LIBAV)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
 # Thin ROS layer: conversions, parameter reader, the wrapper class.
@@ -101,18 +114,18 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
   target_link_libraries(driver_pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
   target_compile_options(driver_pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
+  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   catkin_add_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
   target_link_libraries(driver_drone_link_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
+  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 
   catkin_add_gtest(driver_params_test test/unit/params_test.cpp)
   target_link_libraries(driver_params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
   target_compile_options(driver_params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_params_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
+  target_include_directories(driver_params_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
 
   catkin_add_gtest(driver_conversions_test test/unit/conversions_test.cpp)
@@ -124,7 +137,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
   target_link_libraries(driver_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ardrone_protocol_CORE_INCLUDE_DIRS})
+  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)

@@ -13,6 +13,11 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>pkg-config</buildtool_depend>
 
+  <build_depend>eigen</build_depend>
+  <build_export_depend>eigen</build_export_depend>
+  <depend>yaml-cpp</depend>
+
+  <depend>ardrone_common</depend>
   <depend>ardrone_msgs</depend>
   <depend>ardrone_protocol</depend>
   <depend>camera_info_manager</depend>
@@ -31,5 +36,4 @@
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>yaml-cpp</test_depend>
 </package>

@@ -4,12 +4,13 @@
 #include <array>
 #include <string>
 
+#include "ardrone_common/param_schema.h"
 #include "ardrone_driver/drone_link.h"
 
 namespace ardrone_driver
 {
 // Every parameter of ardrone_driver_node (documented key by key in config/driver.yaml). The
-// protocol-session part lives in `link` (DroneLink::Params); visitDriverParams() maps the flat
+// protocol-session part lives in `link` (DroneLink::Params); declareDriverParams() maps the flat
 // parameter names onto the fields, so the ROS reader and the YAML test read the same key list.
 struct DriverParams
 {
@@ -68,68 +69,12 @@ struct DriverParams
   void validate() const;
 };
 
-// Visits every parameter as v(name, field, required). Fields are std::string, int, double, bool or
-// std::array<double, 3>. Required keys have no safe default and must be given.
-template <class V>
-void visitDriverParams(DriverParams& p, V& v)
-{
-  v("drone_ip", p.drone_ip, true);
-  v("model", p.link.model, true);
-  v("local_ip", p.local_ip, false);
-  v("navdata_port", p.navdata_port, false);
-  v("at_port", p.at_port, false);
-  v("video_port", p.video_port, false);
-  v("control_port", p.control_port, false);
-  v("navdata_local_port", p.navdata_local_port, false);
-  v("at_local_port", p.at_local_port, false);
-  v("video_local_port", p.video_local_port, false);
-  v("at_period_s", p.at_period_s, false);
-  v("link_lost_timeout_s", p.link.link_lost_timeout_s, false);
-  v("navdata_retrigger_period_s", p.link.navdata_retrigger_period_s, false);
-  v("cmd_vel_timeout_s", p.link.cmd_vel_timeout_s, false);
-  v("emergency_toggle_timeout_s", p.link.emergency_toggle_timeout_s, false);
-  v("config_ack_timeout_s", p.link.handshake.ack_timeout_s, false);
-  v("config_max_attempts", p.link.handshake.max_attempts, false);
-  v("config_ctrl_resend_period_s", p.link.handshake.ctrl_resend_period_s, false);
-  v("video_timeout_s", p.video_timeout_s, false);
-  v("video_reconnect_period_s", p.video_reconnect_period_s, false);
-  v("navdata_latency_s", p.navdata_latency_s, false);
-  v("video_latency_s", p.video_latency_s, false);
-  v("video_max_payload_bytes", p.video_max_payload_bytes, false);
-  v("read_drone_config", p.read_drone_config, false);
-  v("navdata_demo", p.link.navdata_demo, false);
-  v("navdata_options", p.link.navdata_options, false);
-  v("outdoor", p.link.outdoor, false);
-  v("flight_without_shell", p.link.flight_without_shell, false);
-  v("euler_angle_max_rad", p.link.euler_angle_max_rad, false);
-  v("control_vz_max_mm_s", p.link.control_vz_max_mm_s, false);
-  v("control_yaw_rad_s", p.link.control_yaw_rad_s, false);
-  v("altitude_max_mm", p.link.altitude_max_mm, false);
-  v("video_channel", p.link.video_channel, false);
-  v("video_codec", p.link.video_codec, false);
-  v("codec_fps", p.link.codec_fps, false);
-  v("use_multiconfig", p.link.use_multiconfig, false);
-  v("session_id", p.link.session_id, false);
-  v("user_id", p.link.user_id, false);
-  v("application_id", p.link.application_id, false);
-  v("base_frame_id", p.base_frame_id, false);
-  v("front_camera_frame_id", p.front_camera_frame_id, false);
-  v("bottom_camera_frame_id", p.bottom_camera_frame_id, false);
-  v("sonar_frame_id", p.sonar_frame_id, false);
-  v("publish_tf", p.publish_tf, false);
-  v("imu_orientation_stddev_rad", p.imu_orientation_stddev_rad, false);
-  v("imu_angular_velocity_stddev_rad_s", p.imu_angular_velocity_stddev_rad_s, false);
-  v("imu_linear_acceleration_stddev_m_s2", p.imu_linear_acceleration_stddev_m_s2, false);
-  v("velocity_stddev_m_s", p.velocity_stddev_m_s, false);
-  v("sonar_field_of_view_rad", p.sonar_field_of_view_rad, false);
-  v("sonar_min_range_m", p.sonar_min_range_m, false);
-  v("sonar_max_range_m", p.sonar_max_range_m, false);
-  v("sonar_rate_hz", p.sonar_rate_hz, false);
-  v("front_camera_info_url", p.front_camera_info_url, false);
-  v("bottom_camera_info_url", p.bottom_camera_info_url, false);
-  v("diagnostics_period_s", p.diagnostics_period_s, false);
-  v("battery_warn_percent", p.battery_warn_percent, false);
-}
+// Declares every parameter of ardrone_driver_node once on `schema` (ardrone_common's parameter
+// schema): key, type (the field's), unit, whether it is required (no safe default), bound to p's
+// fields; config/driver.yaml documents each key with its range. The accepted ranges are
+// DriverParams::validate()'s and DroneLink::Params::validate()'s (the protocol's, docs/PROTOCOL.md
+// §3.2). The schema holds references to p: it must not outlive it.
+void declareDriverParams(ardrone_common::ParamSchema* schema, DriverParams* p);
 
 // A static sensor mount in base_link (config/frames.yaml): translation in m, unit quaternion xyzw.
 struct FrameMount

@@ -3,36 +3,15 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <random>
-#include <set>
 #include <stdexcept>
 
+#include "ardrone_common/ros/param_reader.h"
 #include "ardrone_protocol/at_commands.h"
 
 namespace ardrone_driver
 {
 namespace
 {
-const char* typeName(XmlRpc::XmlRpcValue::Type t)
-{
-  switch (t)
-  {
-    case XmlRpc::XmlRpcValue::TypeBoolean:
-      return "bool";
-    case XmlRpc::XmlRpcValue::TypeInt:
-      return "int";
-    case XmlRpc::XmlRpcValue::TypeDouble:
-      return "double";
-    case XmlRpc::XmlRpcValue::TypeString:
-      return "string";
-    case XmlRpc::XmlRpcValue::TypeArray:
-      return "list";
-    case XmlRpc::XmlRpcValue::TypeStruct:
-      return "dictionary";
-    default:
-      return "other";
-  }
-}
-
 bool asDouble(XmlRpc::XmlRpcValue& v, double& out)
 {
   if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
@@ -47,108 +26,6 @@ bool asDouble(XmlRpc::XmlRpcValue& v, double& out)
   }
   return false;
 }
-
-// Reads each visited key, collecting every error before failing.
-class Reader
-{
-public:
-  explicit Reader(const ros::NodeHandle& pnh) : pnh_(pnh) {}
-
-  template <class T>
-  void operator()(const char* name, T& field, bool required)
-  {
-    known.insert(name);
-    XmlRpc::XmlRpcValue v;
-    if (!pnh_.getParam(name, v))
-    {
-      if (required)
-      {
-        errors.push_back("missing required parameter " + pnh_.resolveName(name));
-      }
-      return;
-    }
-    if (!read(v, field))
-    {
-      errors.push_back("parameter " + pnh_.resolveName(name) + " must be " + expected(field) + ", got " +
-                       typeName(v.getType()));
-    }
-  }
-
-  std::set<std::string> known;
-  std::vector<std::string> errors;
-
-private:
-  static bool read(XmlRpc::XmlRpcValue& v, std::string& f)
-  {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
-    {
-      return false;
-    }
-    f = static_cast<std::string>(v);
-    return true;
-  }
-  static bool read(XmlRpc::XmlRpcValue& v, int& f)
-  {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
-    {
-      return false;
-    }
-    f = static_cast<int>(v);
-    return true;
-  }
-  static bool read(XmlRpc::XmlRpcValue& v, double& f)
-  {
-    return asDouble(v, f);
-  }
-  static bool read(XmlRpc::XmlRpcValue& v, bool& f)
-  {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
-    {
-      return false;
-    }
-    f = static_cast<bool>(v);
-    return true;
-  }
-  static bool read(XmlRpc::XmlRpcValue& v, std::array<double, 3>& f)
-  {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3)
-    {
-      return false;
-    }
-    std::array<double, 3> tmp{};
-    for (int i = 0; i < 3; ++i)
-    {
-      if (!asDouble(v[i], tmp[static_cast<size_t>(i)]))
-      {
-        return false;
-      }
-    }
-    f = tmp;
-    return true;
-  }
-  static const char* expected(const std::string&)
-  {
-    return "a string";
-  }
-  static const char* expected(const int&)
-  {
-    return "an int";
-  }
-  static const char* expected(const double&)
-  {
-    return "a number";
-  }
-  static const char* expected(const bool&)
-  {
-    return "a bool (true/false)";
-  }
-  static const char* expected(const std::array<double, 3>&)
-  {
-    return "a list of 3 numbers";
-  }
-
-  ros::NodeHandle pnh_;
-};
 
 std::string randomConfigId()
 {
@@ -176,40 +53,15 @@ bool readVector(XmlRpc::XmlRpcValue& v, double* out, int n)
 DriverParams readDriverParams(const ros::NodeHandle& pnh, std::vector<std::string>& unknown_keys)
 {
   DriverParams p;
-  Reader reader(pnh);
-  visitDriverParams(p, reader);
-  if (!reader.errors.empty())
-  {
-    std::string all;
-    for (const std::string& e : reader.errors)
-    {
-      all += (all.empty() ? "" : "; ") + e;
-    }
-    throw std::invalid_argument(all);
-  }
+  ardrone_common::ParamSchema schema("ardrone_driver parameters");
+  declareDriverParams(&schema, &p);
+  schema.ignore("frames");  // the static mounts, read by readFrameMounts
+  unknown_keys = ardrone_common::readParams(schema, pnh, false);
   if (p.link.session_id.empty())
   {
     p.link.session_id = randomConfigId();
   }
   p.validate();
-
-  unknown_keys.clear();
-  std::vector<std::string> names;
-  ros::NodeHandle(pnh).getParamNames(names);
-  const std::string prefix = pnh.getNamespace() + "/";
-  for (const std::string& n : names)
-  {
-    if (n.compare(0, prefix.size(), prefix) != 0)
-    {
-      continue;
-    }
-    const std::string key = n.substr(prefix.size());
-    const std::string top = key.substr(0, key.find('/'));
-    if (top != "frames" && reader.known.count(top) == 0)
-    {
-      unknown_keys.push_back(key);
-    }
-  }
   return p;
 }
 

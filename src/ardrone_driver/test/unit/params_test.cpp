@@ -2,11 +2,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ardrone_common/param_schema.h"
 #include "ardrone_driver/driver_params.h"
 
 namespace ardrone_driver
@@ -15,154 +15,42 @@ namespace
 {
 const char kConfigDir[] = ARDRONE_DRIVER_CONFIG_DIR;
 
-// Applies a YAML map to DriverParams with the same key list and type rules as the ROS reader.
-class YamlReader
-{
-public:
-  explicit YamlReader(const YAML::Node& root) : root_(root) {}
-
-  template <class T>
-  void operator()(const char* name, T& field, bool required)
-  {
-    known.insert(name);
-    const YAML::Node n = root_[name];
-    if (!n)
-    {
-      if (required)
-      {
-        errors.push_back(std::string("missing ") + name);
-      }
-      return;
-    }
-    if (!read(n, field))
-    {
-      errors.push_back(std::string("wrong type for ") + name);
-    }
-  }
-
-  std::set<std::string> known;
-  std::vector<std::string> errors;
-
-private:
-  static bool isInt(const YAML::Node& n)
-  {
-    const std::string s = n.Scalar();
-    return !s.empty() && s.find_first_not_of("-0123456789") == std::string::npos;
-  }
-  // As rosparam reads YAML: a quoted scalar (tag "!") is a string; an unquoted one only if it is
-  // not a number or a bool.
-  static bool read(const YAML::Node& n, std::string& f)
-  {
-    double d = 0.0;
-    bool b = false;
-    if (!n.IsScalar() || (n.Tag() != "!" && (YAML::convert<double>::decode(n, d) || YAML::convert<bool>::decode(n, b))))
-    {
-      return false;
-    }
-    f = n.as<std::string>();
-    return true;
-  }
-  static bool read(const YAML::Node& n, int& f)
-  {
-    if (!n.IsScalar() || !isInt(n))
-    {
-      return false;
-    }
-    f = n.as<int>();
-    return true;
-  }
-  static bool read(const YAML::Node& n, double& f)
-  {
-    double v = 0.0;
-    if (!n.IsScalar() || n.Tag() == "!" || !YAML::convert<double>::decode(n, v))
-    {
-      return false;
-    }
-    f = v;
-    return true;
-  }
-  static bool read(const YAML::Node& n, bool& f)
-  {
-    bool v = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
-    {
-      return false;
-    }
-    f = v;
-    return true;
-  }
-  static bool read(const YAML::Node& n, std::array<double, 3>& f)
-  {
-    if (!n.IsSequence() || n.size() != 3)
-    {
-      return false;
-    }
-    for (size_t i = 0; i < 3; ++i)
-    {
-      if (!read(n[i], f[i]))
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-
-  YAML::Node root_;
-};
-
-// Collects each field's name and value as text.
-class FieldText
-{
-public:
-  template <class T>
-  void operator()(const char* name, T& field, bool)
-  {
-    names.push_back(name);
-    values_.push_back(toText(field));
-  }
-  std::vector<std::string> names;
-  std::vector<std::string> values() const
-  {
-    return values_;
-  }
-
-private:
-  static std::string toText(const std::string& v)
-  {
-    return v;
-  }
-  static std::string toText(int v)
-  {
-    return std::to_string(v);
-  }
-  static std::string toText(double v)
-  {
-    return std::to_string(v);
-  }
-  static std::string toText(bool v)
-  {
-    return v ? "true" : "false";
-  }
-  static std::string toText(const std::array<double, 3>& v)
-  {
-    return toText(v[0]) + "," + toText(v[1]) + "," + toText(v[2]);
-  }
-  std::vector<std::string> values_;
-};
-
+// Each declared key's value, as the schema shows it: a schema declared on p after reading.
 std::vector<std::string> fieldTexts(DriverParams p)
 {
-  FieldText c;
-  visitDriverParams(p, c);
-  return c.values();
+  ardrone_common::ParamSchema s("driver.yaml");
+  declareDriverParams(&s, &p);
+  std::vector<std::string> out;
+  for (const ardrone_common::ParamInfo& info : s.params())
+  {
+    out.push_back(info.default_text);
+  }
+  return out;
 }
 
 std::vector<std::string> fieldNames()
 {
   DriverParams p;
-  FieldText c;
-  visitDriverParams(p, c);
-  return c.names;
+  ardrone_common::ParamSchema s("driver.yaml");
+  declareDriverParams(&s, &p);
+  return s.keys();
+}
+
+// The ParamError of reading `yaml` with the driver's schema ("" when it is accepted).
+std::string readError(const std::string& yaml)
+{
+  DriverParams p;
+  ardrone_common::ParamSchema s("ardrone_driver parameters");
+  declareDriverParams(&s, &p);
+  try
+  {
+    s.readText(yaml);
+  }
+  catch (const ardrone_common::ParamError& e)
+  {
+    return e.key();
+  }
+  return "";
 }
 
 TEST(DriverYaml, LoadsValidatesAndDocumentsTheDefaults)
@@ -170,15 +58,13 @@ TEST(DriverYaml, LoadsValidatesAndDocumentsTheDefaults)
   const YAML::Node root = YAML::LoadFile(std::string(kConfigDir) + "/driver.yaml");
   ASSERT_TRUE(root.IsMap());
   DriverParams p;
-  YamlReader reader(root);
-  visitDriverParams(p, reader);
-  EXPECT_TRUE(reader.errors.empty()) << reader.errors.front();
+  ardrone_common::ParamSchema schema("driver.yaml");
+  declareDriverParams(&schema, &p);
+  std::vector<std::string> unknown;
+  ASSERT_NO_THROW(unknown = schema.read(root));
   EXPECT_NO_THROW(p.validate());
   // No key the node does not know, and every key the node knows is documented in the file.
-  for (const auto& kv : root)
-  {
-    EXPECT_EQ(reader.known.count(kv.first.as<std::string>()), 1u) << "unknown key " << kv.first.as<std::string>();
-  }
+  EXPECT_TRUE(unknown.empty()) << "unknown key " << unknown.front();
   for (const std::string& name : fieldNames())
   {
     EXPECT_TRUE(root[name]) << name << " is not documented in config/driver.yaml";
@@ -196,14 +82,13 @@ TEST(DriverYaml, LoadsValidatesAndDocumentsTheDefaults)
 
 TEST(DriverYaml, ReaderRejectsMistypedAndMissingKeys)
 {
-  DriverParams p;
-  YamlReader reader(YAML::Load("{model: 2, drone_ip: 192.168.1.1, at_period_s: fast, publish_tf: 3}"));
-  visitDriverParams(p, reader);
   // An unquoted IP is still a string in YAML; the period and the bool are not.
-  EXPECT_EQ(reader.errors.size(), 2u);
-  YamlReader missing(YAML::Load("{navdata_port: 5554}"));
-  visitDriverParams(p, missing);
-  EXPECT_EQ(missing.errors.size(), 2u);  // drone_ip and model are required
+  EXPECT_EQ(readError("{model: 2, drone_ip: 192.168.1.1}"), "");
+  EXPECT_EQ(readError("{model: 2, drone_ip: 192.168.1.1, at_period_s: fast}"), "at_period_s");
+  EXPECT_EQ(readError("{model: 2, drone_ip: 192.168.1.1, publish_tf: 3}"), "publish_tf");
+  // drone_ip and model are required.
+  EXPECT_EQ(readError("{model: 2, navdata_port: 5554}"), "drone_ip");
+  EXPECT_EQ(readError("{drone_ip: 192.168.1.1, navdata_port: 5554}"), "model");
 }
 
 TEST(DriverParams, ValidateNamesTheBadKey)

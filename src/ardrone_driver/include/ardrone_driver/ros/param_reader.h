@@ -10,10 +10,11 @@
 
 namespace ardrone_driver
 {
-// Reads DriverParams from the node's private namespace. Throws std::invalid_argument naming every
-// missing required key and every key of the wrong type, then the first validate() failure. An
-// empty session_id is replaced by a random one. Unknown keys under the namespace are returned in
-// `unknown_keys` (the caller warns).
+// Reads DriverParams from the node's private namespace through declareDriverParams' schema
+// (ardrone_common::readParams). Throws std::invalid_argument (ardrone_common::ParamError) naming the
+// first missing required key or key of the wrong type, then the first validate() failure. An empty
+// session_id is replaced by a random one. Unknown keys under the namespace (but `frames`, the
+// mounts) are returned in `unknown_keys` (the caller warns).
 DriverParams readDriverParams(const ros::NodeHandle& pnh, std::vector<std::string>& unknown_keys);
 
 // Reads the static mounts `<ns>/<child>/{xyz, xyzw}` (config/frames.yaml loaded under the node's
