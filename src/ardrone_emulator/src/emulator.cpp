@@ -61,6 +61,12 @@ void Emulator::setLinkUp(bool up)
   link_up_ = up;
 }
 
+void Emulator::rebootFirmware()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  firmware_ = std::make_unique<DroneFirmware>(sim_.get(), params_);
+}
+
 void Emulator::start()
 {
   if (running_)

@@ -473,25 +473,22 @@ TEST(Emulator, LinkDownSilencesEveryPortUntilItReturns)
       client.waitFor([](const NavdataPacket& q) { return !q.hasState(ardrone_protocol::kStateComWatchdog); }, 1.0));
 }
 
-// ardrone_driver's DroneLink (the driver node's protocol logic) against the emulator: the whole
-// start-up configuration, multiconfig ids included, is acknowledged and applied.
-TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
+// Runs DroneLink against the emulator on the clock started at t0, a keep-alive tick every 30 ms,
+// until done(now) or max_s more seconds; returns whether done() was met. Every link event is
+// appended to `events`.
+bool runSession(Emulator* emulator, ardrone_driver::DroneLink* link, Clock::time_point t0,
+                const std::function<bool(double)>& done, double max_s, std::vector<ardrone_driver::LinkEvent>* events)
 {
-  auto emulator = makeEmulator();
-  ardrone_driver::DroneLink::Params lp;
-  lp.codec_fps = 15;
-  ardrone_driver::DroneLink link(lp);
   Client client(*emulator);
-  const Clock::time_point t0 = Clock::now();
-  Clock::time_point next_tick = t0;
-  bool connected = false;
-  while (seconds(t0) < 15.0)
+  Clock::time_point next_tick = Clock::now();
+  const double end_s = seconds(t0) + max_s;
+  while (seconds(t0) < end_s)
   {
     const double now = seconds(t0);
     if (Clock::now() >= next_tick)
     {
       next_tick += std::chrono::milliseconds(30);
-      const ardrone_driver::DroneLink::TickOutput out = link.tick(now);
+      const ardrone_driver::DroneLink::TickOutput out = link->tick(now);
       for (const std::string& d : ardrone_protocol::packDatagrams(out.commands))
       {
         client.send(d);
@@ -500,10 +497,13 @@ TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
       {
         client.trigger();
       }
-      if (link.state(now) == ardrone_driver::LinkState::kConnected && !link.handshake().busy())
+      for (const ardrone_driver::LinkEvent& e : link->takeEvents())
       {
-        connected = true;
-        break;
+        events->push_back(e);
+      }
+      if (done(now))
+      {
+        return true;
       }
     }
     uint8_t buffer[ardrone_protocol::kNavdataMaxBytes];
@@ -512,9 +512,27 @@ TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
     if (client.navdata.receive(buffer, sizeof(buffer), size, from, 0.005) == IoResult::kData)
     {
       NavdataPacket p;
-      link.onNavdataDatagram(buffer, size, seconds(t0), p);
+      link->onNavdataDatagram(buffer, size, seconds(t0), p);
     }
   }
+  return false;
+}
+
+// ardrone_driver's DroneLink (the driver node's protocol logic) against the emulator: the whole
+// start-up configuration, multiconfig ids included, is acknowledged and applied.
+TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
+{
+  auto emulator = makeEmulator();
+  ardrone_driver::DroneLink::Params lp;
+  lp.codec_fps = 15;
+  ardrone_driver::DroneLink link(lp);
+  std::vector<ardrone_driver::LinkEvent> events;
+  const Clock::time_point t0 = Clock::now();
+  const bool connected = runSession(
+      emulator.get(), &link, t0,
+      [&link](double now)
+      { return link.state(now) == ardrone_driver::LinkState::kConnected && !link.handshake().busy(); },
+      15.0, &events);
   ASSERT_TRUE(connected) << "state " << ardrone_driver::toString(link.state(seconds(t0)));
   EXPECT_EQ(link.handshake().failedCount(), 0u);
   EXPECT_EQ(link.handshake().acknowledgedCount(), link.startupConfig().size());
@@ -531,6 +549,41 @@ TEST(Emulator, DriverSessionLogicCompletesItsConfiguration)
         EXPECT_EQ(fw.codecFps(), 15);
         EXPECT_EQ(fw.config().get("custom:session_id"), lp.session_id);
       });
+}
+
+// A drone that reboots (the emulator's firmware restarts: bootstrap navdata, sequence from 1) is
+// noticed by DroneLink, which sends its whole configuration again and is acknowledged.
+TEST(Emulator, DriverSessionLogicReconfiguresARebootedDrone)
+{
+  auto emulator = makeEmulator();
+  ardrone_driver::DroneLink::Params lp;
+  lp.codec_fps = 15;
+  ardrone_driver::DroneLink link(lp);
+  std::vector<ardrone_driver::LinkEvent> events;
+  const auto configured = [&link](double now)
+  { return link.state(now) == ardrone_driver::LinkState::kConnected && !link.handshake().busy(); };
+  const Clock::time_point t0 = Clock::now();
+  ASSERT_TRUE(runSession(emulator.get(), &link, t0, configured, 15.0, &events)) << "first configuration";
+  const uint64_t acked_before = link.handshake().acknowledgedCount();
+
+  emulator->rebootFirmware();
+  EXPECT_TRUE(emulator->status().bootstrap) << "the rebooted firmware starts in bootstrap mode";
+  events.clear();
+  bool restarted = false;
+  const auto reconfigured = [&](double now)
+  {
+    for (const ardrone_driver::LinkEvent& e : events)
+    {
+      restarted = restarted || e.type == ardrone_driver::LinkEvent::Type::kDroneRestarted;
+    }
+    return restarted && configured(now);
+  };
+  ASSERT_TRUE(runSession(emulator.get(), &link, t0, reconfigured, 15.0, &events)) << "reconfiguration after the reboot";
+  EXPECT_EQ(link.handshake().failedCount(), 0u);
+  EXPECT_GE(link.handshake().acknowledgedCount(), acked_before + link.startupConfig().size())
+      << "the whole start-up configuration is sent again";
+  EXPECT_FALSE(emulator->status().bootstrap);
+  EXPECT_EQ(link.activeVideoChannel(), 1);
 }
 
 }  // namespace

@@ -77,7 +77,10 @@ struct EmulatorStatus
 //  - the control thread: accepts TCP control_port clients and sends the configuration dump each
 //    AT*CTRL=4 asks for.
 // setLinkUp(false) emulates a Wi-Fi outage: nothing is received (AT and triggers are dropped) or
-// sent on any port while the drone itself keeps flying and its watchdogs run.
+// sent on any port while the drone itself keeps flying and its watchdogs run. rebootFirmware()
+// emulates a drone that restarts (meant for one on the ground): the firmware starts over with the
+// model's current values as its configuration, no known client, bootstrap navdata and sequence
+// numbers from 1, as a client sees after a power cycle.
 class Emulator
 {
 public:
@@ -93,6 +96,7 @@ public:
   void stop();
 
   void setLinkUp(bool up);
+  void rebootFirmware();
   bool linkUp() const
   {
     return link_up_;
