@@ -3,7 +3,7 @@
        roslaunch launch/sim.launch world:=gym flight:=eight rounds:=1 speed:=1.0 results:=$PWD/results/sim
      Runs the simulator (simulated clock, use_sim_time; or, with emulate_protocol:=true, the
      simulator behind the AR.Drone 2.0 wire protocol with the real driver against it, on the wall
-     clock, speed 1: ardrone_emulator's launch/emulator.launch), the EKF (ekf:=false to leave it out;
+     clock, speed 1: include/emulator.launch), the EKF (ekf:=false to leave it out;
      localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
      see include/record_run.launch for the topics and sizes) and RESULTS/run_summary.json. The
@@ -41,7 +41,7 @@
 
   <param name="use_sim_time" value="$(eval not arg('emulate_protocol'))"/>
 
-  <include if="$(arg emulate_protocol)" file="$(dirname)/../src/ardrone_emulator/launch/emulator.launch">
+  <include if="$(arg emulate_protocol)" file="$(dirname)/include/emulator.launch">
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

@@ -14,7 +14,7 @@ FILES = [
     (os.path.join(SUITE, "launch", "record.launch"), False),
     (os.path.join(SUITE, "launch", "drone.launch"), False),
     (os.path.join(SUITE, "launch", "include", "driver.launch"), True),
-    (os.path.join(SUITE, "src", "ardrone_emulator", "launch", "emulator.launch"), True),
+    (os.path.join(SUITE, "launch", "include", "emulator.launch"), True),
     (os.path.join(SUITE, "launch", "include", "ekf.launch"), True),
     (os.path.join(SUITE, "launch", "include", "sim_simulator.launch"), True),
     (os.path.join(SUITE, "launch", "include", "autopilot.launch"), True),

@@ -5,11 +5,11 @@
        truth on /ground_truth/odometry) and ardrone_driver's ardrone_driver_node with drone_ip =
        bind_ip, the matching ports and the emulated cameras' 640x360 calibrations. The driver
        publishes the /ardrone/* topics after decoding the protocol, as with a real drone.
-     Parameters: config/sim.yaml (as ardrone_sim_node), src/ardrone_emulator/config/emulator.yaml
+     Parameters: config/sim.yaml (as ardrone_sim_node), src/ardrone_sim/config/emulator.yaml
      (ports, watchdogs, video), config/driver.yaml. Both run on wall time: use_sim_time false.
      A Wi-Fi outage: rosservice call /ardrone_emulator/set_link false (true ends it). -->
 <launch>
-  <arg name="world_file" default="$(dirname)/../../../config/worlds/gym.yaml" doc="world YAML (config/worlds/*.yaml)"/>
+  <arg name="world_file" default="$(dirname)/../../config/worlds/gym.yaml" doc="world YAML (config/worlds/*.yaml)"/>
   <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
   <arg name="start_y" default="0.0"/>
   <arg name="start_yaw" default="0.0" doc="take-off heading, rad"/>
@@ -20,13 +20,13 @@
   <arg name="video_port" default="5555"/>
   <arg name="control_port" default="5559"/>
   <arg name="driver" default="true" doc="also start ardrone_driver_node against the emulator"/>
-  <arg name="config" default="$(dirname)/../../../config/sim.yaml" doc="the simulator's parameters"/>
-  <arg name="emulator_config" default="$(dirname)/../config/emulator.yaml"/>
-  <arg name="bottom_calibration" default="$(dirname)/../config/ardrone2_bottom_emulated.yaml"
+  <arg name="config" default="$(dirname)/../../config/sim.yaml" doc="the simulator's parameters"/>
+  <arg name="emulator_config" default="$(dirname)/../../src/ardrone_emulator/config/emulator.yaml"/>
+  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_bottom_emulated.yaml"
        doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
-  <arg name="front_calibration" default="$(dirname)/../config/ardrone2_front_emulated.yaml"/>
+  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_front_emulated.yaml"/>
   <arg name="euler_angle_max_rad" default="0.52"
-       doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md 3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
+       doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md §3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
   <arg name="video_latency_s" default="0.105"
        doc="subtracted from image arrival stamps: the simulated camera's latency (config/sim.yaml noise.video_latency 0.1 s) plus ~5 ms of encoding, transport and decoding"/>
   <arg name="output" default="screen"/>
@@ -36,7 +36,7 @@
   <node pkg="ardrone_emulator" type="ardrone_emulator_node" name="ardrone_emulator" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam command="load" file="$(arg emulator_config)" ns="emulator"/>
-    <param name="config_dir" value="$(dirname)/../../../config"/>
+    <param name="config_dir" value="$(dirname)/../../config"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
     <param name="initial_pose/y" type="double" value="$(arg start_y)"/>
@@ -50,7 +50,7 @@
     <param name="emulator/expected_front_calibration" value="$(arg front_calibration)"/>
   </node>
 
-  <include if="$(arg driver)" file="$(dirname)/../../../launch/include/driver.launch">
+  <include if="$(arg driver)" file="$(dirname)/driver.launch">
     <arg name="drone_ip" value="$(arg bind_ip)"/>
     <arg name="model" value="2"/>
     <arg name="camera" value="$(arg camera)"/>
