@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The simulator behind the AR.Drone 2.0 wire protocol, and the real driver against it:
-       ardrone_sim's ardrone_emulator_node (a fake drone on bind_ip: AT UDP, navdata UDP, PaVE +
+       ardrone_emulator's ardrone_emulator_node (a fake drone on bind_ip: AT UDP, navdata UDP, PaVE +
        H.264 video TCP, control TCP; the paper's motion and sensor model on the wall clock, ground
        truth on /ground_truth/odometry) and ardrone_driver's ardrone_driver_node with drone_ip =
        bind_ip, the matching ports and the emulated cameras' 640x360 calibrations. The driver
@@ -21,19 +21,19 @@
   <arg name="control_port" default="5559"/>
   <arg name="driver" default="true" doc="also start ardrone_driver_node against the emulator"/>
   <arg name="config" default="$(dirname)/../../config/sim.yaml" doc="the simulator's parameters"/>
-  <arg name="emulator_config" default="$(dirname)/../../src/ardrone_sim/config/emulator.yaml"/>
-  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_sim/config/ardrone2_bottom_emulated.yaml"
+  <arg name="emulator_config" default="$(dirname)/../../src/ardrone_emulator/config/emulator.yaml"/>
+  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_bottom_emulated.yaml"
        doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
-  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_sim/config/ardrone2_front_emulated.yaml"/>
+  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_front_emulated.yaml"/>
   <arg name="euler_angle_max_rad" default="0.52"
-       doc="the driver's control:euler_angle_max: config/sim.yaml flies the paper's 30 deg (0.5236 rad); the driver accepts at most 0.52 (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
+       doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md §3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
   <arg name="video_latency_s" default="0.105"
        doc="subtracted from image arrival stamps: the simulated camera's latency (config/sim.yaml noise.video_latency 0.1 s) plus ~5 ms of encoding, transport and decoding"/>
   <arg name="output" default="screen"/>
 
   <param name="use_sim_time" value="false"/>
 
-  <node pkg="ardrone_sim" type="ardrone_emulator_node" name="ardrone_emulator" output="$(arg output)" required="true">
+  <node pkg="ardrone_emulator" type="ardrone_emulator_node" name="ardrone_emulator" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam command="load" file="$(arg emulator_config)" ns="emulator"/>
     <param name="config_dir" value="$(dirname)/../../config"/>

@@ -6,7 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(ARDRONE_DRIVER_WARNINGS -Wall -Wextra -Werror)
 
 set(ARDRONE_DRIVER_CATKIN_DEPS
+  ardrone_common
   ardrone_msgs
+  ardrone_protocol
   camera_info_manager
   diagnostic_msgs
   diagnostic_updater
@@ -19,6 +21,8 @@ set(ARDRONE_DRIVER_CATKIN_DEPS
   tf2_ros
 )
 find_package(catkin REQUIRED COMPONENTS ${ARDRONE_DRIVER_CATKIN_DEPS})
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale)
 
@@ -26,28 +30,21 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
+  DEPENDS EIGEN3 YAML_CPP
 )
 
 # ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
 # that none of its files includes a ROS or message header.
 set(ARDRONE_DRIVER_CORE_SOURCES
-  src/at_commands.cpp
   src/config_handshake.cpp
   src/driver_params.cpp
   src/drone_link.cpp
-  src/navdata.cpp
-  src/net.cpp
-  src/pave.cpp
   src/video_decoder.cpp
 )
 set(ARDRONE_DRIVER_CORE_HEADERS
-  include/${PROJECT_NAME}/at_commands.h
   include/${PROJECT_NAME}/config_handshake.h
   include/${PROJECT_NAME}/driver_params.h
   include/${PROJECT_NAME}/drone_link.h
-  include/${PROJECT_NAME}/navdata.h
-  include/${PROJECT_NAME}/net.h
-  include/${PROJECT_NAME}/pave.h
   include/${PROJECT_NAME}/video_decoder.h
 )
 foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
@@ -57,8 +54,19 @@ foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
   endif()
 endforeach()
 add_library(${PROJECT_NAME}_core ${ARDRONE_DRIVER_CORE_SOURCES})
+# Its suite dependencies are ROS-free too: ardrone_protocol and ardrone_common's core (the parameter
+# schema). Their include directories only (ardrone_common's exported ones filtered to its own), never
+# the catkin-wide ones.
+# (catkin_lint counts a component's include directory next to the catkin-wide ones as a duplicate;
+# here they go to different targets.)
+#catkin_lint: ignore duplicate_include_path
+set(ARDRONE_DRIVER_CORE_INCLUDES ${ardrone_common_INCLUDE_DIRS})
+list(FILTER ARDRONE_DRIVER_CORE_INCLUDES INCLUDE REGEX "ardrone_common")
+list(APPEND ARDRONE_DRIVER_CORE_INCLUDES ${ardrone_protocol_CORE_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_core PRIVATE PkgConfig::LIBAV)
+target_include_directories(${PROJECT_NAME}_core SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC ${ardrone_protocol_CORE_LIBRARIES} ${ardrone_common_CORE_LIBRARIES}
+  yaml-cpp PRIVATE PkgConfig::LIBAV)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 
 # Thin ROS layer: conversions, parameter reader, the wrapper class.
@@ -103,27 +111,21 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_DRIVER_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   get_filename_component(ARDRONE_DRIVER_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config" ABSOLUTE)
 
-  catkin_add_gtest(driver_at_commands_test test/unit/at_commands_test.cpp)
-  target_link_libraries(driver_at_commands_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_at_commands_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-
-  catkin_add_gtest(driver_navdata_test test/unit/navdata_test.cpp)
-  target_link_libraries(driver_navdata_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_navdata_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_compile_definitions(driver_navdata_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
   catkin_add_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
   target_link_libraries(driver_pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
   target_compile_options(driver_pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   catkin_add_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
   target_link_libraries(driver_drone_link_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 
   catkin_add_gtest(driver_params_test test/unit/params_test.cpp)
   target_link_libraries(driver_params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
   target_compile_options(driver_params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_params_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
 
   catkin_add_gtest(driver_conversions_test test/unit/conversions_test.cpp)
@@ -135,6 +137,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
   target_link_libraries(driver_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
@@ -144,4 +147,31 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
   add_dependencies(driver_rostest ${PROJECT_NAME}_node)
   add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
+
+  # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
+  find_package(ardrone_emulator REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  set(ARDRONE_DRIVER_EMULATOR_DEFINITIONS ARDRONE_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  foreach(unit emulator video_stream)
+    catkin_add_gtest(driver_${unit}_test test/emulator/${unit}_test.cpp)
+    target_link_libraries(driver_${unit}_test ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
+    target_include_directories(driver_${unit}_test SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
+    target_compile_options(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+    target_compile_definitions(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  endforeach()
+  add_rostest(test/emulator/emulator_flight.test DEPENDENCIES ${PROJECT_NAME}_node)
+
+  # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
+  # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).
+  add_executable(bench_emulator bench/bench_emulator.cpp)
+  target_link_libraries(bench_emulator ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
+  target_include_directories(bench_emulator SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
+  target_compile_options(bench_emulator PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  install(TARGETS bench_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(TARGET ardrone_sim_worlds)
+    foreach(t driver_emulator_test driver_video_stream_test bench_emulator)
+      add_dependencies(${t} ardrone_sim_worlds)  # the generated floor textures
+    endforeach()
+  endif()
 endif()
