@@ -76,6 +76,8 @@ void EkfParams::validate() const
   requirePositive("jerk_noise_z_mps3", jerk_noise_z_mps3);
   requirePositive("gyro_noise_radps", gyro_noise_radps);
   requireNonNegative("yaw_offset_drift_radps", yaw_offset_drift_radps);
+  requireNonNegative("yaw_drift_rate_sigma_radps", yaw_drift_rate_sigma_radps);
+  requirePositive("yaw_drift_correlation_s", yaw_drift_correlation_s);
   requireNonNegative("surface_drift_mps", surface_drift_mps);
   requirePositive("velocity_sigma_mps", velocity_sigma_mps);
   requireNonNegative("velocity_xy_correlation_s", velocity_xy_correlation_s);

@@ -30,8 +30,13 @@ struct EkfParams
   double jerk_noise_z_mps3 = 4.0;
   // Attitude is propagated with the gyro rate; this is the gyro white-noise density (rad/s/sqrt(Hz)).
   double gyro_noise_radps = 0.02;
-  // Random walk of the offset between the onboard yaw and the map yaw (rad/sqrt(s)): onboard yaw drift.
+  // Random walk of the offset between the onboard yaw and the map yaw (rad/sqrt(s)): white onboard yaw
+  // drift, added to the correlated drift below.
   double yaw_offset_drift_radps = 0.002;
+  // Onboard yaw drift rate (the yaw_offset_rate state): a first-order Gauss-Markov process of this
+  // standard deviation (rad/s; 0 = no such drift, the state stays at zero) and correlation time (s).
+  double yaw_drift_rate_sigma_radps = 0.0;
+  double yaw_drift_correlation_s = 60.0;
   // Random walk of the surface height under the drone (m/sqrt(s)): an uneven floor.
   double surface_drift_mps = 0.0005;
 
@@ -59,6 +64,13 @@ struct EkfParams
   bool fuse_accel = true;       // accelerometer, with the large variance above
   bool fuse_velocity_z = true;  // vertical component of /ardrone/velocity
   bool fuse_pose = true;        // absolute fixes (/localizer/pose); false = dead reckoning only
+  // Let the velocity and accelerometer updates correct the heading (yaw, yaw offset, drift rate).
+  // Without fixes the heading is unobservable from them (turning the whole track turns velocity and
+  // acceleration alike), and an EKF linearised at successive estimates still draws spurious heading
+  // information from them: over ten 8-shape rounds of dead reckoning its yaw sigma stalled at 0.05 rad
+  // while the error reached 0.4 rad. false = the heading states are "consider" states of those updates
+  // (Schmidt-Kalman: not corrected, their covariance carried in full, Joseph form).
+  bool heading_from_motion = false;
   // Frame of the velocity measurement: "heading" (horizontal body frame: x forward, y left, rotated by
   // yaw only, as the AR.Drone reports it) or "body" (base_link, rotated by the full attitude).
   std::string velocity_frame = "heading";
@@ -143,6 +155,8 @@ void forEachParam(EkfParams& p, Visitor&& v)
   v("jerk_noise_z_mps3", p.jerk_noise_z_mps3);
   v("gyro_noise_radps", p.gyro_noise_radps);
   v("yaw_offset_drift_radps", p.yaw_offset_drift_radps);
+  v("yaw_drift_rate_sigma_radps", p.yaw_drift_rate_sigma_radps);
+  v("yaw_drift_correlation_s", p.yaw_drift_correlation_s);
   v("surface_drift_mps", p.surface_drift_mps);
   v("velocity_sigma_mps", p.velocity_sigma_mps);
   v("velocity_xy_correlation_s", p.velocity_xy_correlation_s);
@@ -158,6 +172,7 @@ void forEachParam(EkfParams& p, Visitor&& v)
   v("fuse_accel", p.fuse_accel);
   v("fuse_velocity_z", p.fuse_velocity_z);
   v("fuse_pose", p.fuse_pose);
+  v("heading_from_motion", p.heading_from_motion);
   v("velocity_frame", p.velocity_frame);
   v("gate_velocity_sigma", p.gate_velocity_sigma);
   v("gate_attitude_sigma", p.gate_attitude_sigma);
