@@ -147,8 +147,11 @@ void wrapAngles(StateVector& x)
 }
 
 // EKF update with a Mahalanobis gate; the innovation nu is already wrapped. Joseph form keeps P
-// symmetric positive definite.
-UpdateResult kalmanUpdate(FilterState& s, const MeasVec& nu, const MeasJac& H, const MeasMat& R, double gate_sigma)
+// symmetric positive definite, and is the covariance of the error for any gain: with consider_heading,
+// the heading states (yaw, yaw offset, its drift rate) are "consider" states of a Schmidt-Kalman update
+// (their rows of the gain are zero; their covariance with the other states is still carried).
+UpdateResult kalmanUpdate(FilterState& s, const MeasVec& nu, const MeasJac& H, const MeasMat& R, double gate_sigma,
+                          bool consider_heading = false)
 {
   UpdateResult result;
   const GainMat PHt = s.P * H.transpose();
@@ -176,7 +179,13 @@ UpdateResult kalmanUpdate(FilterState& s, const MeasVec& nu, const MeasJac& H, c
     result.message = ss.str();
     return result;
   }
-  const GainMat K = llt.solve(PHt.transpose()).transpose();
+  GainMat K = llt.solve(PHt.transpose()).transpose();
+  if (consider_heading)
+  {
+    K.row(kYaw).setZero();
+    K.row(kYawOffset).setZero();
+    K.row(kYawOffsetRate).setZero();
+  }
   s.x += K * nu;
   wrapAngles(s.x);
   StateMatrix IKH = StateMatrix::Identity();
@@ -236,13 +245,15 @@ FilterState Ekf::initialState(double stamp_s) const
   d(kYaw) = sq(params_.initial_sigma_yaw_rad);
   d(kYawOffset) = 1.0;  // replaced when the first onboard yaw arrives
   d(kSurface) = sq(params_.initial_sigma_surface_m);
+  // Stationary: the drift rate is unknown (a floor keeps P positive definite when the drift is off).
+  d(kYawOffsetRate) = std::max(sq(params_.yaw_drift_rate_sigma_radps), 1e-12);
   s.P = d.asDiagonal();
   s.gyro_radps.setZero();
   s.yaw_offset_initialized = false;
   return s;
 }
 
-bool Ekf::predictTo(FilterState& s, const Measurement& m) const
+Prediction Ekf::predictTo(FilterState& s, const Measurement& m) const
 {
   if (const auto* imu = std::get_if<ImuMeasurement>(&m))
   {
@@ -254,14 +265,29 @@ bool Ekf::predictTo(FilterState& s, const Measurement& m) const
   return predict(s, stampOf(m));
 }
 
-bool Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_end_radps) const
+Prediction Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_end_radps) const
 {
   const double dt = stamp_s - s.stamp_s;
   if (!(dt > 0.0))
   {
-    return false;
+    return Prediction::kUnchanged;
   }
   s.stamp_s = stamp_s;
+  // Yaw offset driven by its Gauss-Markov rate b (db = -b / tau dt + w): over dt, b' = phi b and the
+  // offset gains tau (1 - phi) b; the rate's noise sigma^2 (1 - phi^2) (exact for b), integrated into
+  // the offset as for a rate held over the step (dt^2 / 3, dt / 2).
+  const double tau_b = params_.yaw_drift_correlation_s;
+  const auto driftTransition = [&](double span, StateMatrix* F, StateMatrix* Q)
+  {
+    const double phi = std::exp(-span / tau_b);
+    (*F)(kYawOffset, kYawOffsetRate) = tau_b * (1.0 - phi);
+    (*F)(kYawOffsetRate, kYawOffsetRate) = phi;
+    const double q = params_.yaw_drift_rate_sigma_radps * params_.yaw_drift_rate_sigma_radps * (1.0 - phi * phi);
+    (*Q)(kYawOffsetRate, kYawOffsetRate) = q;
+    (*Q)(kYawOffset, kYawOffsetRate) = (*Q)(kYawOffsetRate, kYawOffset) = q * span / 2.0;
+    (*Q)(kYawOffset, kYawOffset) =
+        q * span * span / 3.0 + params_.yaw_offset_drift_radps * params_.yaw_offset_drift_radps * span;
+  };
   if (dt > params_.max_gap_s)
   {
     // Coast over a gap: do not extrapolate the motion, forget velocity and acceleration.
@@ -277,10 +303,16 @@ bool Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_en
       s.P(kPx + i, kPx + i) += (speed * span) * (speed * span);
       s.P(kRoll + i, kRoll + i) += params_.gyro_noise_radps * params_.gyro_noise_radps * span;
     }
-    s.P(kYawOffset, kYawOffset) += params_.yaw_offset_drift_radps * params_.yaw_offset_drift_radps * span;
+    StateMatrix F = StateMatrix::Identity();
+    StateMatrix Q = StateMatrix::Zero();
+    driftTransition(span, &F, &Q);
+    s.x = F * s.x;
+    const StateMatrix P = F * s.P * F.transpose() + Q;
+    s.P = 0.5 * (P + P.transpose());
+    s.x(kYawOffset) = wrapAngle(s.x(kYawOffset));
     s.P(kSurface, kSurface) += params_.surface_drift_mps * params_.surface_drift_mps * span;
     s.gyro_radps.setZero();
-    return true;
+    return Prediction::kCoasted;
   }
 
   const double dt2 = dt * dt;
@@ -314,9 +346,13 @@ bool Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_en
   s.x.segment<3>(kPx) += v * dt + 0.5 * acc * dt2;
   s.x.segment<3>(kVx) += acc * dt;
   s.x.segment<3>(kRoll) += rpy_rate * dt;
-  wrapAngles(s.x);
 
   StateMatrix Q = StateMatrix::Zero();
+  driftTransition(dt, &F, &Q);
+  s.x(kYawOffset) += F(kYawOffset, kYawOffsetRate) * s.x(kYawOffsetRate);
+  s.x(kYawOffsetRate) *= F(kYawOffsetRate, kYawOffsetRate);
+  wrapAngles(s.x);
+
   for (int i = 0; i < 3; ++i)
   {
     const double q = i < 2 ? params_.jerk_noise_xy_mps3 * params_.jerk_noise_xy_mps3
@@ -330,13 +366,12 @@ bool Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_en
     Q(ai, ai) = q * dt;
   }
   Q.block<3, 3>(kRoll, kRoll) = E * E.transpose() * (params_.gyro_noise_radps * params_.gyro_noise_radps * dt);
-  Q(kYawOffset, kYawOffset) = params_.yaw_offset_drift_radps * params_.yaw_offset_drift_radps * dt;
   Q(kSurface, kSurface) = params_.surface_drift_mps * params_.surface_drift_mps * dt;
 
   StateMatrix P = F * s.P * F.transpose();
   P += Q;
   s.P = 0.5 * (P + P.transpose());
-  return false;
+  return Prediction::kPredicted;
 }
 
 UpdateResult Ekf::update(FilterState& s, const Measurement& m) const
@@ -523,7 +558,7 @@ UpdateResult Ekf::updateAccel(FilterState& s, const AccelMeasurement& m, double 
     nu(i) = m.accel_mps2(c) - f_pred(c);
     H.row(i) = Hfull.row(c);
   }
-  return kalmanUpdate(s, nu, H, sel.R, gate_sigma);
+  return kalmanUpdate(s, nu, H, sel.R, gate_sigma, !params_.heading_from_motion);
 }
 
 UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, double gate_sigma) const
@@ -634,7 +669,7 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
         R(a, b) = sel.R(rows[a], rows[b]);
       }
     }
-    const UpdateResult r = kalmanUpdate(s, nu, H, R, gate_sigma);
+    const UpdateResult r = kalmanUpdate(s, nu, H, R, gate_sigma, !params_.heading_from_motion);
     combined.mahalanobis_sq = std::max(combined.mahalanobis_sq, r.mahalanobis_sq);
     if (r.outcome == Outcome::kInvalid || r.outcome == Outcome::kRejected)
     {

@@ -264,7 +264,7 @@ ProcessResult Estimator::process(const Measurement& m)
                              [](double stamp, const Entry& e) { return stamp < e.state.stamp_s; });
   const bool late = it != history_.end();
   FilterState s = it == history_.begin() ? base_ : std::prev(it)->state;
-  const bool gap = ekf_.predictTo(s, m);
+  const bool gap = ekf_.predictTo(s, m) == Prediction::kCoasted;
   UpdateResult r = ekf_.update(s, m);
   bool anchored = false;
   if (input == Input::kPose)

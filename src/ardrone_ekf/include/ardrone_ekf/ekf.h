@@ -22,6 +22,14 @@ enum class Outcome
   kSkipped       // nothing to fuse (all components unused or switched off)
 };
 
+// What one prediction did.
+enum class Prediction
+{
+  kUnchanged,  // the stamp is not after the state's: nothing to do
+  kPredicted,  // propagated by the motion model
+  kCoasted     // a gap longer than max_gap_s: velocity and acceleration forgotten, uncertainty inflated
+};
+
 struct UpdateResult
 {
   Outcome outcome = Outcome::kSkipped;
@@ -54,11 +62,12 @@ public:
 
   // Propagates to stamp_s by eq. 3 (p += v dt + a dt^2 / 2, v += a dt), attitude by the gyro rate
   // (the held one, or its mean with gyro_end_radps, the rate read at stamp_s, when given), with
-  // white-jerk process noise. A step longer than max_gap_s coasts instead; returns true then.
-  bool predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_end_radps = nullptr) const;
+  // white-jerk process noise; the yaw offset with its Gauss-Markov drift rate. A step longer than
+  // max_gap_s coasts instead.
+  Prediction predict(FilterState& s, double stamp_s, const Eigen::Vector3d* gyro_end_radps = nullptr) const;
 
   // predict() to the measurement's stamp, using an IMU measurement's own gyro as gyro_end_radps.
-  bool predictTo(FilterState& s, const Measurement& m) const;
+  Prediction predictTo(FilterState& s, const Measurement& m) const;
 
   // Fuses one measurement into s, which must already be predicted to the measurement's stamp. A
   // refused measurement (kInvalid) leaves s untouched.

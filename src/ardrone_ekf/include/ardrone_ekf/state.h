@@ -8,11 +8,15 @@
 
 namespace ardrone_ekf
 {
-// The state of eq. 2, x = [p v a q], all in map (REP-103, z up), plus two states this suite adds:
+// The state of eq. 2, x = [p v a q], all in map (REP-103, z up), plus three states this suite adds:
 // - yaw_offset: onboard yaw minus map yaw. The onboard yaw has an arbitrary origin and drifts; the
 //   localizer's fixes correct the map yaw, the onboard yaw keeps yaw + offset.
 // - surface: height of the surface under the drone in map (0 over the floor, the box top over a box).
 //   The sonar measures z - surface, so a box under the drone steps the surface, not z.
+// - yaw_offset_rate: rate of change of yaw_offset (rad/s), the onboard yaw's drift rate: a first-order
+//   Gauss-Markov process (EkfParams::yaw_drift_rate_sigma_radps, yaw_drift_correlation_s), so that the
+//   yaw uncertainty grows as the onboard yaw's error does: ~ sigma t for t << tau, a random walk of
+//   sigma sqrt(2 tau) for t >> tau.
 // Attitude q is roll, pitch, yaw (rad, Z-Y-X Euler angles of base_link in map).
 enum StateIndex : int
 {
@@ -30,6 +34,7 @@ enum StateIndex : int
   kYaw,
   kYawOffset,
   kSurface,
+  kYawOffsetRate,
   kStateSize
 };
 

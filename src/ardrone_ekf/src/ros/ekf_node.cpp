@@ -432,6 +432,7 @@ void EkfNode::reportFilter(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("yaw sigma (rad)", std::sqrt(s.P(kYaw, kYaw)));
   stat.add("surface height (m)", s.x(kSurface));
   stat.add("yaw offset (rad)", s.x(kYawOffset));
+  stat.add("yaw drift rate (rad/s)", s.x(kYawOffsetRate));
   stat.add("history entries", map_filter_->historySize());
   stat.add("replayed measurements", map_filter_->replayedMeasurements());
   stat.add("time-jump resets", map_filter_->timeJumpResets());

@@ -68,7 +68,7 @@ TEST(Predict, ConstantAccelerationFollowsEquation3Exactly)
   s.x.segment<3>(kVx) << 0.5, -0.2, 0.1;
   s.x.segment<3>(kAx) << 0.3, 0.4, -0.1;
   const Eigen::Vector3d p0 = s.position(), v0 = s.velocity(), a0 = s.x.segment<3>(kAx);
-  ASSERT_FALSE(ekf.predict(s, 10.4));
+  ASSERT_EQ(ekf.predict(s, 10.4), Prediction::kPredicted);
   const double dt = 0.4;
   EXPECT_TRUE(s.position().isApprox(p0 + v0 * dt + 0.5 * a0 * dt * dt, 1e-14));
   EXPECT_TRUE(s.velocity().isApprox(v0 + a0 * dt, 1e-14));
@@ -77,6 +77,47 @@ TEST(Predict, ConstantAccelerationFollowsEquation3Exactly)
   EXPECT_LT((s.P - s.P.transpose()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_EQ(Eigen::LLT<StateMatrix>(s.P).info(), Eigen::Success);
   EXPECT_GT(s.P(kPx, kPx), ekf.initialState(0).P(kPx, kPx));
+}
+
+// The yaw offset integrates a Gauss-Markov drift rate: without measurements its variance after t is
+// 2 sigma^2 tau^2 (t / tau - 1 + exp(-t / tau)) + q^2 t, from (sigma t)^2 early to a random walk late.
+TEST(Predict, YawOffsetVarianceFollowsTheGaussMarkovDriftIntegral)
+{
+  EkfParams params = baseParams();
+  params.yaw_drift_rate_sigma_radps = 0.0005;
+  params.yaw_drift_correlation_s = 60.0;
+  params.yaw_offset_drift_radps = 0.001;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  const double p0 = s.P(kYawOffset, kYawOffset);
+  const double sig = params.yaw_drift_rate_sigma_radps, tau = params.yaw_drift_correlation_s;
+  double t = 0.0;
+  for (double check : {1.0, 10.0, 60.0, 600.0})
+  {
+    while (t < check - 1e-9)
+    {
+      t += 0.005;
+      ASSERT_EQ(ekf.predict(s, t), Prediction::kPredicted);
+    }
+    const double expected = 2.0 * sig * sig * tau * tau * (t / tau - 1.0 + std::exp(-t / tau)) +
+                            params.yaw_offset_drift_radps * params.yaw_offset_drift_radps * t;
+    EXPECT_NEAR(s.P(kYawOffset, kYawOffset) - p0, expected, 1e-3 * expected) << "t = " << t;
+    EXPECT_NEAR(s.P(kYawOffsetRate, kYawOffsetRate), sig * sig, 1e-12);
+  }
+  // A known drift rate decays with tau and moves the offset by its integral.
+  s.x(kYawOffsetRate) = 0.001;
+  s.x(kYawOffset) = 0.0;
+  ekf.predict(s, t + 30.0 * 0.1);
+  EXPECT_NEAR(s.x(kYawOffsetRate), 0.001 * std::exp(-3.0 / tau), 1e-12);
+  EXPECT_NEAR(s.x(kYawOffset), 0.001 * tau * (1.0 - std::exp(-3.0 / tau)), 1e-12);
+  // Coasting over a gap propagates the drift the same way.
+  FilterState g = ekf.initialState(0.0);
+  const double before = g.P(kYawOffset, kYawOffset);
+  EXPECT_EQ(ekf.predict(g, 5.0), Prediction::kCoasted);
+  EXPECT_NEAR(g.P(kYawOffset, kYawOffset) - before,
+              2.0 * sig * sig * tau * tau * (5.0 / tau - 1.0 + std::exp(-5.0 / tau)) +
+                  params.yaw_offset_drift_radps * params.yaw_offset_drift_radps * 5.0,
+              2e-3 * (sig * sig * 25.0));
 }
 
 TEST(Predict, GyroRotatesAttitudeAndWrapsYaw)
@@ -96,7 +137,7 @@ TEST(Predict, LongGapCoastsInsteadOfExtrapolating)
   Ekf ekf(params);
   FilterState s = ekf.initialState(0.0);
   s.x(kVx) = 1.0;
-  EXPECT_TRUE(ekf.predict(s, 1e6));
+  EXPECT_EQ(ekf.predict(s, 1e6), Prediction::kCoasted);
   EXPECT_DOUBLE_EQ(s.x(kPx), 1.0);
   EXPECT_DOUBLE_EQ(s.x(kVx), 0.0);
   EXPECT_TRUE(s.P.allFinite());
