@@ -183,6 +183,9 @@ class SimDriftCheck(unittest.TestCase):
         rounds = rospy.get_param("~rounds", 2)
         max_rms_error_m = rospy.get_param("~max_rms_error_m", 0.02)
         max_oracle_ratio = rospy.get_param("~max_oracle_ratio", 1.25)
+        # Dead reckoning over two rounds drifts 0.2 m (measured); the EKF's own 3 sigma after two rounds is
+        # about 0.75 m. Beyond max_drift_error_m the filter diverges rather than drifts.
+        max_drift_error_m = rospy.get_param("~max_drift_error_m", 1.0)
         fix_latency_s = rospy.get_param("~fix_latency_s", 0.1)
         timeout_s = rospy.get_param("~timeout_s", 400.0)
         results = rospy.get_param("~results", "")
@@ -263,6 +266,8 @@ class SimDriftCheck(unittest.TestCase):
                                "dead-reckoning error did not grow from round 1 to the end: %s" % figures)
             self.assertGreater(figures["round%d_rms_error_xy_m" % rounds], figures["round1_rms_error_xy_m"],
                                "the last round's RMS error is not above the first's: %s" % figures)
+            self.assertLess(figures["max_error_xy_m"], max_drift_error_m,
+                            "dead-reckoning error beyond %.2f m: the EKF diverges: %s" % (max_drift_error_m, figures))
         else:
             self.assertGreater(figures.get("fixes_received", 0), 60, "too few fixes: %s" % figures)
             self.assertEqual(figures["fixes_rejected"], 0.0, "fixes were rejected: %s" % figures)
