@@ -57,9 +57,20 @@ jerk_noise_z_mps3: 4.0
 # Attitude is propagated with the gyro rate; white-noise density of the gyro (rad/s/sqrt(Hz)).
 # Default: 0.02.
 gyro_noise_radps: 0.02
-# Random walk of the onboard yaw's offset to the map yaw, i.e. the onboard yaw drift (rad/sqrt(s)).
-# 0 = the offset never changes. Default: 0.002.
-yaw_offset_drift_radps: 0.002
+# Onboard yaw drift. The onboard yaw is the drone's integrated gyro; its error is the integral of a
+# slowly varying rate error (a gyro bias). The filter models the offset of the onboard yaw to the map
+# yaw as the integral of a first-order Gauss-Markov rate (state yaw_offset_rate) of standard deviation
+# yaw_drift_rate_sigma_radps (rad/s; 0 = off) and correlation time yaw_drift_correlation_s (s), plus
+# a white random walk of yaw_offset_drift_radps (rad/sqrt(s)). The variance of the offset after t
+# seconds without a fix is then 2 sigma^2 tau^2 (t / tau - 1 + exp(-t / tau)) + q^2 t: about (sigma t)^2
+# over short stretches and a random walk of sigma sqrt(2 tau) rad/sqrt(s) over long ones. A pure random
+# walk (the former model, 0.002 rad/sqrt(s)) is 2.7 times too small after ten rounds of the simulator
+# and too large over the first seconds. Values: fitted by calibrate_ekf on the default simulator (whose
+# noise.yaw_drift has rate_sigma_radps 0.0005, correlation_s 60; see the README for a real drone).
+# Defaults: 0.0 (off), 60.0, 0.002.
+yaw_drift_rate_sigma_radps: 0.00053
+yaw_drift_correlation_s: 55.0
+yaw_offset_drift_radps: 0.0
 # Random walk of the surface height under the drone (m/sqrt(s)): an uneven floor. Default: 0.0005.
 surface_drift_mps: 0.0005
 
@@ -68,20 +79,24 @@ surface_drift_mps: 0.0005
 # variances are also replaced): body velocity (m/s, default 0.05), roll and pitch (rad, default 0.01),
 # onboard yaw (rad, default 0.01), accelerometer (m/s^2, default 1.5: large, the paper finds it
 # unreliable; this is also a floor on the variance the messages claim, since a tilt error of a few mrad
-# alone makes gravity look like 0.05 m/s^2 of acceleration), sonar range (m, default 0.02; sensor_msgs/Range has no covariance, so always this), fix
-# x and y (m, default 0.05), fix yaw (rad, default 0.03).
-velocity_sigma_mps: 0.05
+# alone makes gravity look like 0.05 m/s^2 of acceleration), sonar range (m, default 0.02;
+# sensor_msgs/Range has no covariance, so always this), fix x and y (m, default 0.05), fix yaw (rad,
+# default 0.03).
+# Fitted by calibrate_ekf on the default simulator (a 20000 s hover; README "Noise parameters"):
+# velocity_sigma_mps 0.0381 (per-axis error, only used when /ardrone/velocity carries no covariance; the
+# simulator's own messages say 0.0386), velocity_xy_correlation_s 0.0500, sonar_sigma_m 0.0100 (the
+# echo against this filter's sonar model at the true pose).
+velocity_sigma_mps: 0.0381
 # Correlation time of the horizontal velocity error (s). The onboard optical-flow velocity is filtered on
 # the drone, so its error is far from white; each horizontal velocity variance is inflated by
 # (1 + phi) / (1 - phi), phi = exp(-dt / tau) (about 1 + 2 tau / dt), dt the interval between velocity
 # messages: the white noise with the same low-frequency power, so that the integrated position gets the
-# uncertainty it really has (and fixes their proper weight). 0 = white noise. Default: 0.05 (the
-# simulator's calibrated error model).
+# uncertainty it really has (and fixes their proper weight). 0 = white noise. Default: 0.05.
 velocity_xy_correlation_s: 0.05
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
 accel_sigma_mps2: 1.5
-sonar_sigma_m: 0.02
+sonar_sigma_m: 0.01
 pose_sigma_xy_m: 0.05
 pose_sigma_yaw_rad: 0.03
 # A message variance at or above this marks that component as not measured (e.g. the fix's z, roll and
@@ -101,6 +116,14 @@ fuse_accel: true
 fuse_velocity_z: true
 # Absolute fixes from /localizer/pose (x, y and yaw; z, roll and pitch are never used). Default: true.
 fuse_pose: true
+# Let the velocity and accelerometer updates correct the heading (yaw, yaw offset, drift rate). Without
+# fixes the heading is unobservable from them (turning the whole track turns velocity and acceleration
+# alike), yet an EKF linearised at successive estimates draws spurious heading information from them:
+# over ten 8-shape rounds of dead reckoning its yaw sigma stalled at 0.05 rad while the error reached
+# 0.4 rad. false = the heading states are "consider" states of those updates (Schmidt-Kalman: not
+# corrected, their covariance with everything else carried in full). Fixes still correct the heading.
+# Default: false.
+heading_from_motion: false
 # Frame of /ardrone/velocity: "heading" = horizontal body frame (x forward, y left, rotated by the yaw
 # only), which is what the AR.Drone reports; "body" = base_link, rotated by the full attitude.
 # Default: heading.
