@@ -4,27 +4,29 @@ project(ardrone_tools)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS ardrone_sim visual_map)
+find_package(catkin REQUIRED COMPONENTS ardrone_autopilot ardrone_ekf ardrone_sim geometry_msgs nav_msgs rosbag sensor_msgs
+  visual_map)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS ardrone_sim visual_map
-  DEPENDS EIGEN3 OpenCV
+  CATKIN_DEPENDS ardrone_autopilot ardrone_ekf ardrone_sim geometry_msgs nav_msgs rosbag sensor_msgs visual_map
+  DEPENDS EIGEN3 OpenCV YAML_CPP
 )
 
 set(OUR_WARNINGS -Wall -Wextra -Werror)
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 
 # ROS-free experiment runners on ardrone_sim_core.
-add_library(${PROJECT_NAME}_core src/motion_validation.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+add_library(${PROJECT_NAME}_core src/dead_reckoning.cpp src/ekf_calibration.cpp src/motion_validation.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 
 add_executable(motion_validation src/tools/motion_validation_main.cpp)
@@ -38,12 +40,24 @@ target_compile_definitions(motion_validation PRIVATE
 catkin_install_python(PROGRAMS scripts/run_supervisor scripts/validate_motion_model
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+# Dead reckoning of a flight with the EKF core on the simulator core, per-round consistency table.
+add_executable(ekf_consistency src/tools/ekf_consistency_main.cpp)
+target_link_libraries(ekf_consistency ${PROJECT_NAME}_core)
+target_compile_options(ekf_consistency PRIVATE ${OUR_WARNINGS})
+target_compile_definitions(ekf_consistency PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+
+# Fits the EKF's noise parameters from a bag (rosbag C++ API, no master) or a simulated hover.
+add_executable(calibrate_ekf src/tools/calibrate_ekf_main.cpp)
+target_link_libraries(calibrate_ekf ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(calibrate_ekf PRIVATE ${OUR_WARNINGS})
+target_compile_definitions(calibrate_ekf PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS motion_validation ekf_consistency calibrate_ekf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -52,6 +66,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_motion_validation PRIVATE ${OUR_WARNINGS})
   target_compile_definitions(test_motion_validation PRIVATE
     ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
+
+  # The EKF's consistency over ten rounds of dead reckoning and calibrate_ekf's fit, both on the
+  # simulator core and the EKF core in-process.
+  catkin_add_gtest(test_ekf_calibration test/unit/ekf_calibration_test.cpp test/unit/ekf_consistency_test.cpp
+    test/unit/test_main.cpp)
+  target_link_libraries(test_ekf_calibration ${PROJECT_NAME}_core pthread)
+  target_compile_options(test_ekf_calibration PRIVATE ${OUR_WARNINGS})
+  target_compile_definitions(test_ekf_calibration PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
   # on a free port), and roslaunch's file check of the suite-level launch files (the

@@ -13,21 +13,25 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
 
+  <depend>ardrone_autopilot</depend>
+  <depend>ardrone_ekf</depend>
   <depend>ardrone_sim</depend>
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosbag</depend>
+  <depend>sensor_msgs</depend>
   <depend>visual_map</depend>
+  <depend>yaml-cpp</depend>
 
   <exec_depend>catkin</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
 
-  <test_depend>ardrone_autopilot</test_depend>
   <test_depend>ardrone_driver</test_depend>
-  <test_depend>ardrone_ekf</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
 </package>

@@ -1,0 +1,120 @@
+// ekf_consistency: dead reckoning of a flight on the simulator core with the EKF core in-process
+// (no ROS), repeated over seeds; prints the per-round consistency table of the EKF's covariance.
+//   ekf_consistency [--config-dir DIR] [--world gym] [--flight eight] [--rounds 10] [--runs 1]
+//                   [--seed 1] [--no-yaw-drift] [--no-velocity-noise] [--set EKF_KEY=NUMBER ...]
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "ardrone_tools/dead_reckoning.h"
+
+int main(int argc, char** argv)
+{
+  std::string config_dir = ARDRONE_TOOLS_CONFIG_DIR;
+  std::string world = "gym";
+  std::string flight = "eight";
+  int rounds = 10;
+  int runs = 1;
+  int seed = 1;
+  bool no_yaw_drift = false;
+  bool no_velocity_noise = false;
+  std::vector<std::pair<std::string, double>> overrides;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string
+    {
+      if (i + 1 >= argc)
+      {
+        throw std::invalid_argument(a + " needs a value");
+      }
+      return argv[++i];
+    };
+    try
+    {
+      if (a == "--config-dir")
+        config_dir = next();
+      else if (a == "--world")
+        world = next();
+      else if (a == "--flight")
+        flight = next();
+      else if (a == "--rounds")
+        rounds = std::stoi(next());
+      else if (a == "--runs")
+        runs = std::stoi(next());
+      else if (a == "--seed")
+        seed = std::stoi(next());
+      else if (a == "--no-yaw-drift")
+        no_yaw_drift = true;
+      else if (a == "--no-velocity-noise")
+        no_velocity_noise = true;
+      else if (a == "--set")
+      {
+        const std::string kv = next();
+        const size_t eq = kv.find('=');
+        if (eq == std::string::npos)
+          throw std::invalid_argument("--set needs KEY=NUMBER");
+        overrides.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
+      }
+      else
+        throw std::invalid_argument("unknown argument " + a);
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "ekf_consistency: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  try
+  {
+    ardrone_tools::DeadReckoningSetup setup = ardrone_tools::loadSuiteSetup(config_dir, world, flight, rounds);
+    setup.sim.noise.yaw_drift.enabled = !no_yaw_drift;
+    setup.sim.noise.velocity.enabled = !no_velocity_noise;
+    for (const auto& [key, value] : overrides)
+    {
+      bool found = false;
+      ardrone_ekf::forEachParam(setup.ekf,
+                                [&, k = key, v = value](const std::string& name, auto& field)
+                                {
+                                  using T = std::decay_t<decltype(field)>;
+                                  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, bool>)
+                                  {
+                                    if (name == k)
+                                    {
+                                      field = static_cast<T>(v);
+                                      found = true;
+                                    }
+                                  }
+                                });
+      if (!found)
+      {
+        throw std::invalid_argument("--set: no numeric EKF key " + key);
+      }
+    }
+    std::vector<std::vector<ardrone_tools::ErrorSample>> all;
+    for (int r = 0; r < runs; ++r)
+    {
+      setup.sim.seed = static_cast<uint64_t>(seed + r);
+      const ardrone_tools::FlightResult f = ardrone_tools::flyDeadReckoning(setup);
+      if (!f.succeeded)
+      {
+        std::cerr << "ekf_consistency: seed " << seed + r << ": " << f.failure << "\n";
+        return 1;
+      }
+      all.push_back(f.errors);
+    }
+    std::cout << world << ", " << flight << ", " << rounds << " round(s), " << runs << " run(s) from seed " << seed
+              << "\n"
+              << ardrone_tools::formatRoundTable(ardrone_tools::roundStats(all, rounds));
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "ekf_consistency: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
