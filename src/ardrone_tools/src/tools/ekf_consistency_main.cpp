@@ -1,15 +1,17 @@
 // ekf_consistency: dead reckoning of a flight on the simulator core with the EKF core in-process
 // (no ROS), repeated over seeds; prints the per-round consistency table of the EKF's covariance.
 //   ekf_consistency [--config-dir DIR] [--world gym] [--flight eight] [--rounds 10] [--runs 1]
-//                   [--seed 1] [--no-yaw-drift] [--no-velocity-noise] [--set EKF_KEY=NUMBER ...]
+//                   [--seed 1] [--no-yaw-drift] [--no-velocity-noise] [--set EKF_KEY=VALUE ...]
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
+#include "ardrone_ekf/config_yaml.h"
 #include "ardrone_tools/dead_reckoning.h"
 
 int main(int argc, char** argv)
@@ -22,7 +24,7 @@ int main(int argc, char** argv)
   int seed = 1;
   bool no_yaw_drift = false;
   bool no_velocity_noise = false;
-  std::vector<std::pair<std::string, double>> overrides;
+  std::vector<std::pair<std::string, std::string>> overrides;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -57,8 +59,8 @@ int main(int argc, char** argv)
         const std::string kv = next();
         const size_t eq = kv.find('=');
         if (eq == std::string::npos)
-          throw std::invalid_argument("--set needs KEY=NUMBER");
-        overrides.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
+          throw std::invalid_argument("--set needs KEY=VALUE");
+        overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
       }
       else
         throw std::invalid_argument("unknown argument " + a);
@@ -74,25 +76,20 @@ int main(int argc, char** argv)
     ardrone_tools::DeadReckoningSetup setup = ardrone_tools::loadSuiteSetup(config_dir, world, flight, rounds);
     setup.sim.noise.yaw_drift.enabled = !no_yaw_drift;
     setup.sim.noise.velocity.enabled = !no_velocity_noise;
-    for (const auto& [key, value] : overrides)
+    if (!overrides.empty())
     {
-      bool found = false;
-      ardrone_ekf::forEachParam(setup.ekf,
-                                [&, k = key, v = value](const std::string& name, auto& field)
-                                {
-                                  using T = std::decay_t<decltype(field)>;
-                                  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, bool>)
-                                  {
-                                    if (name == k)
-                                    {
-                                      field = static_cast<T>(v);
-                                      found = true;
-                                    }
-                                  }
-                                });
-      if (!found)
+      // config/ekf.yaml with the overridden keys, read again through the EKF's own schema.
+      YAML::Node node = YAML::LoadFile(config_dir + "/ekf.yaml");
+      for (const auto& [key, value] : overrides)
       {
-        throw std::invalid_argument("--set: no numeric EKF key " + key);
+        node[key] = YAML::Load(value);
+      }
+      std::vector<std::string> unknown;
+      setup.ekf = ardrone_ekf::parseConfigYaml(YAML::Dump(node), &unknown).ekf;
+      setup.ekf.validate();
+      if (!unknown.empty())
+      {
+        throw std::invalid_argument("--set: unknown EKF key " + unknown.front());
       }
     }
     std::vector<std::vector<ardrone_tools::ErrorSample>> all;
