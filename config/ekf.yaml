@@ -84,8 +84,10 @@ surface_drift_mps: 0.0005
 # default 0.03).
 # Fitted by calibrate_ekf on the default simulator (a 20000 s hover; README "Noise parameters"):
 # velocity_sigma_mps 0.0381 (per-axis error, only used when /ardrone/velocity carries no covariance; the
-# simulator's own messages say 0.0386), velocity_xy_correlation_s 0.0500, sonar_sigma_m 0.0100 (the
-# echo against this filter's sonar model at the true pose).
+# simulator's own messages say 0.0386), velocity_xy_correlation_s 0.0500. The sonar's fit, 0.0100 (the
+# echo against this filter's sonar model at the true pose above 0.3 m), is NOT used: with it the
+# simulator rostest with fixes saw surface mis-steps (z off by 0.74 m), the gates (5 sigma) then being
+# tighter than the cone's model error at take-off and box edges; sonar_sigma_m stays 0.02.
 velocity_sigma_mps: 0.0381
 # Correlation time of the horizontal velocity error (s). The onboard optical-flow velocity is filtered on
 # the drone, so its error is far from white; each horizontal velocity variance is inflated by
@@ -96,7 +98,7 @@ velocity_xy_correlation_s: 0.05
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
 accel_sigma_mps2: 1.5
-sonar_sigma_m: 0.01
+sonar_sigma_m: 0.02
 pose_sigma_xy_m: 0.05
 pose_sigma_yaw_rad: 0.03
 # A message variance at or above this marks that component as not measured (e.g. the fix's z, roll and
