@@ -212,7 +212,7 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "bench_ekf: cannot write %s\n", path.c_str());
     return 1;
   }
-  json << "{\n  \"description\": \"ardrone_ekf core (14-state EKF, Release): time per prediction and per update "
+  json << "{\n  \"description\": \"ardrone_ekf core (15-state EKF, Release): time per prediction and per update "
           "of each input, per 150 ms late fix (history insertion + replay of 200 Hz imu/accel/velocity and 25 Hz "
           "sonar), and the node's two estimators (map + odom) on 60 s of 200 Hz imu + velocity, 25 Hz sonar and "
           "1 Hz fixes; ROS message handling excluded\",\n";
