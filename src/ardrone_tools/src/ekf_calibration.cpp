@@ -334,7 +334,9 @@ NoiseFit fitNoise(const CalibrationData& data, const FitOptions& options)
   // Yaw drift. Interval: the data hold about duration / (2 tau) independent stretches of the rate, so
   // the relative standard error of s_b is about 1 / sqrt(2 N) and of tau about sqrt(2 / N).
   const YawFitResult y = fitYaw(nav, options.max_lag_fraction);
-  if (std::isfinite(y.rate_sigma))
+  // A correlation time at the edge of the search or longer than a tenth of the data is not determined.
+  fit.yaw_underdetermined = std::isfinite(y.rate_sigma) && (y.tau < 0.51 || y.tau > 0.1 * fit.nav_duration_s);
+  if (std::isfinite(y.rate_sigma) && !fit.yaw_underdetermined)
   {
     const double n_eff = std::max(1.0, fit.nav_duration_s / (2.0 * y.tau));
     const double rs = 1.0 / std::sqrt(2.0 * n_eff), rt = std::sqrt(2.0 / n_eff);
@@ -424,6 +426,10 @@ std::string formatFit(const NoiseFit& fit, const ardrone_ekf::EkfParams& current
   row("yaw_drift_rate_sigma_radps", current.yaw_drift_rate_sigma_radps, fit.yaw_rate_sigma_radps);
   row("yaw_drift_correlation_s", current.yaw_drift_correlation_s, fit.yaw_rate_correlation_s);
   row("sonar_sigma_m", current.sonar_sigma_m, fit.sonar_sigma_m);
+  if (fit.yaw_underdetermined)
+  {
+    s << "(yaw drift not fitted: it needs at least ten of its correlation times of data)\n";
+  }
   if (fit.yaw_noise_sigma_rad.valid)
   {
     s << "(onboard yaw short-term noise: " << fmt(fit.yaw_noise_sigma_rad.value, 3) << " rad; not a key)\n";

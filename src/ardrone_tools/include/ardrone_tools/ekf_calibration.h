@@ -67,6 +67,7 @@ struct NoiseFit
   size_t nav_samples = 0;
   size_t sonar_samples = 0;
   bool sonar_from_truth = false;
+  bool yaw_underdetermined = false;  // too little data for the drift's correlation time: not fitted
 };
 
 struct FitOptions

@@ -128,7 +128,12 @@ ardrone_tools::CalibrationData readBag(const std::string& path, bool still, cons
   for (const auto& [t, r] : sonar)
   {
     ardrone_tools::SonarSample s{t, r, std::numeric_limits<double>::quiet_NaN()};
-    if (const Truth* tr = still ? nullptr : nearest(t))
+    const Truth* tr = still ? nullptr : nearest(t);
+    if (!still && tr == nullptr)
+    {
+      continue;
+    }
+    if (tr != nullptr)
     {
       const Eigen::Matrix3d R = tr->q.toRotationMatrix();
       const double c = -R.row(2).dot(T_base_sonar.linear() * Eigen::Vector3d::UnitX());
