@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_tools)
 
-find_package(catkin REQUIRED COMPONENTS ardrone_common ardrone_sim visual_map)
+find_package(catkin REQUIRED COMPONENTS ardrone_autopilot ardrone_common ardrone_ekf ardrone_sim geometry_msgs nav_msgs
+  rosbag sensor_msgs visual_map)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(yaml-cpp REQUIRED)
 ardrone_compile_settings()
 
 catkin_python_setup()
@@ -11,22 +13,28 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS ardrone_common ardrone_sim visual_map
-  DEPENDS EIGEN3 OpenCV
+  CATKIN_DEPENDS ardrone_autopilot ardrone_common ardrone_ekf ardrone_sim geometry_msgs nav_msgs rosbag sensor_msgs
+    visual_map
+  DEPENDS EIGEN3 OpenCV YAML_CPP
 )
 
 set(OUR_WARNINGS ${ARDRONE_WARNINGS})
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 
 # ROS-free experiment runners on ardrone_sim_core: only the cores are linked, not ardrone_sim's ROS layer.
 set(TOOLS_CORE_LIBRARIES ${ardrone_sim_LIBRARIES})
 list(FILTER TOOLS_CORE_LIBRARIES INCLUDE REGEX "ardrone_sim_core")
 set(TOOLS_VISUAL_MAP_CORE ${visual_map_LIBRARIES})
 list(FILTER TOOLS_VISUAL_MAP_CORE INCLUDE REGEX "visual_map_core")
-add_library(${PROJECT_NAME}_core src/motion_validation.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${TOOLS_CORE_LIBRARIES} ${TOOLS_VISUAL_MAP_CORE} ${OpenCV_LIBRARIES})
+set(TOOLS_EKF_CORE ${ardrone_ekf_LIBRARIES})
+list(FILTER TOOLS_EKF_CORE INCLUDE REGEX "ardrone_ekf_core")
+set(TOOLS_AUTOPILOT_CORE ${ardrone_autopilot_LIBRARIES})
+list(FILTER TOOLS_AUTOPILOT_CORE INCLUDE REGEX "ardrone_autopilot_core")
+add_library(${PROJECT_NAME}_core src/dead_reckoning.cpp src/ekf_calibration.cpp src/motion_validation.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${TOOLS_CORE_LIBRARIES} ${TOOLS_VISUAL_MAP_CORE} ${TOOLS_EKF_CORE}
+  ${TOOLS_AUTOPILOT_CORE} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
 
 add_executable(motion_validation src/tools/motion_validation_main.cpp)
@@ -40,12 +48,23 @@ target_compile_definitions(motion_validation PRIVATE
 catkin_install_python(PROGRAMS scripts/run_supervisor scripts/validate_motion_model
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+# Dead reckoning of a flight with the EKF core on the simulator core, per-round consistency table.
+add_executable(ekf_consistency src/tools/ekf_consistency_main.cpp)
+target_link_libraries(ekf_consistency ${PROJECT_NAME}_core)
+target_compile_options(ekf_consistency PRIVATE ${OUR_WARNINGS})
+target_compile_definitions(ekf_consistency PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+
+# Fits the EKF's noise parameters from a bag (rosbag C++ API, no master) or a simulated hover.
+add_executable(calibrate_ekf src/tools/calibrate_ekf_main.cpp)
+target_link_libraries(calibrate_ekf ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(calibrate_ekf PRIVATE ${OUR_WARNINGS})
+target_compile_definitions(calibrate_ekf PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS calibrate_ekf ekf_consistency motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -53,6 +72,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_motion_validation ${PROJECT_NAME}_core)
   target_compile_definitions(${PROJECT_NAME}_test_motion_validation PRIVATE
     ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
+
+  # The EKF's consistency over ten rounds of dead reckoning and calibrate_ekf's fit, both on the
+  # simulator core and the EKF core in-process.
+  ardrone_add_gtest(${PROJECT_NAME}_test_ekf_calibration test/unit/ekf_calibration_test.cpp
+    test/unit/ekf_consistency_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_ekf_calibration ${PROJECT_NAME}_core pthread)
+  target_compile_definitions(${PROJECT_NAME}_test_ekf_calibration PRIVATE
+    ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
   # on a free port), and roslaunch's file check of the suite-level launch files (the

@@ -65,7 +65,7 @@ int main(int argc, char** argv)
   const std::vector<Measurement> stream = syn::simulate(traj, 1.0, 61.0, noise, params, {}, {}, &truth);
   ardrone_common::BenchReport report(
       "ekf",
-      "ardrone_ekf core (14-state EKF, Release): time per prediction and per update of each input, per 150 ms late "
+      "ardrone_ekf core (15-state EKF, Release): time per prediction and per update of each input, per 150 ms late "
       "fix (history insertion + replay of 200 Hz imu/accel/velocity and 25 Hz sonar), and the node's two estimators "
       "(map + odom) on 60 s of 200 Hz imu + velocity, 25 Hz sonar and 1 Hz fixes; ROS message handling excluded");
   double checksum = 0.0;

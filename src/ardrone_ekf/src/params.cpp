@@ -24,6 +24,11 @@ void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
   s.add("jerk_noise_z_mps3", p.jerk_noise_z_mps3).unit("m/s^3/sqrt(Hz)").above(0.0);
   s.add("gyro_noise_radps", p.gyro_noise_radps).unit("rad/s/sqrt(Hz)").above(0.0);
   s.add("yaw_offset_drift_radps", p.yaw_offset_drift_radps).unit("rad/sqrt(s)").min(0.0);
+  s.add("yaw_drift_rate_sigma_radps", p.yaw_drift_rate_sigma_radps)
+      .unit("rad/s")
+      .min(0.0)
+      .doc("onboard yaw drift rate, Gauss-Markov; 0 = off");
+  s.add("yaw_drift_correlation_s", p.yaw_drift_correlation_s).unit("s").above(0.0);
   s.add("surface_drift_mps", p.surface_drift_mps).unit("m/sqrt(s)").min(0.0);
   s.add("velocity_sigma_mps", p.velocity_sigma_mps).unit("m/s").above(0.0);
   s.add("velocity_xy_correlation_s", p.velocity_xy_correlation_s).unit("s").min(0.0).doc("0 = white");
@@ -39,6 +44,8 @@ void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
   s.add("fuse_accel", p.fuse_accel);
   s.add("fuse_velocity_z", p.fuse_velocity_z);
   s.add("fuse_pose", p.fuse_pose).doc("false = dead reckoning only");
+  s.add("heading_from_motion", p.heading_from_motion)
+      .doc("false = heading is a consider state of velocity and accelerometer updates");
   s.add("velocity_frame", p.velocity_frame).oneOf({"heading", "body"});
   for (const auto& gate :
        {std::make_pair("gate_velocity_sigma", &p.gate_velocity_sigma),

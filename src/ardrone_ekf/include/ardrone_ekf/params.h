@@ -35,8 +35,13 @@ struct EkfParams
   double jerk_noise_z_mps3 = 4.0;
   // Attitude is propagated with the gyro rate; this is the gyro white-noise density (rad/s/sqrt(Hz)).
   double gyro_noise_radps = 0.02;
-  // Random walk of the offset between the onboard yaw and the map yaw (rad/sqrt(s)): onboard yaw drift.
+  // Random walk of the offset between the onboard yaw and the map yaw (rad/sqrt(s)): white onboard yaw
+  // drift, added to the correlated drift below.
   double yaw_offset_drift_radps = 0.002;
+  // Onboard yaw drift rate (the yaw_offset_rate state): a first-order Gauss-Markov process of this
+  // standard deviation (rad/s; 0 = no such drift, the state stays at zero) and correlation time (s).
+  double yaw_drift_rate_sigma_radps = 0.0;
+  double yaw_drift_correlation_s = 60.0;
   // Random walk of the surface height under the drone (m/sqrt(s)): an uneven floor.
   double surface_drift_mps = 0.0005;
 
@@ -64,6 +69,13 @@ struct EkfParams
   bool fuse_accel = true;       // accelerometer, with the large variance above
   bool fuse_velocity_z = true;  // vertical component of /ardrone/velocity
   bool fuse_pose = true;        // absolute fixes (/localizer/pose); false = dead reckoning only
+  // Let the velocity and accelerometer updates correct the heading (yaw, yaw offset, drift rate).
+  // Without fixes the heading is unobservable from them (turning the whole track turns velocity and
+  // acceleration alike), and an EKF linearised at successive estimates still draws spurious heading
+  // information from them: over ten 8-shape rounds of dead reckoning its yaw sigma stalled at 0.05 rad
+  // while the error reached 0.4 rad. false = the heading states are "consider" states of those updates
+  // (Schmidt-Kalman: not corrected, their covariance carried in full, Joseph form).
+  bool heading_from_motion = false;
   // Frame of the velocity measurement: "heading" (horizontal body frame: x forward, y left, rotated by
   // yaw only, as the AR.Drone reports it) or "body" (base_link, rotated by the full attitude).
   std::string velocity_frame = "heading";
