@@ -11,8 +11,9 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <build_depend>eigen</build_depend>
-  <build_export_depend>eigen</build_export_depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>octomap</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
-  <test_depend>yaml-cpp</test_depend>
 </package>
