@@ -6,7 +6,8 @@
      clock, speed 1: include/emulator.launch), the EKF (ekf:=false to leave it out;
      localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
-     see include/record_run.launch for the topics and sizes) and RESULTS/run_summary.json. The
+     see include/record_run.launch for the topics and sizes), RESULTS/run_summary.json and the maps
+     in RESULTS/map/ (include/visual_map.launch; mapping switched off after mapping_rounds). The
      recorder lets the autopilot take off once it listens; when /autopilot/done arrives it closes
      the bag (SIGINT to rosbag record) and exits, and its exit (required) ends this launch. -->
 <launch>
@@ -28,6 +29,10 @@
   <arg name="record" default="true" doc="record RESULTS/run.bag"/>
   <arg name="images" default="true" doc="record the raw bottom image too"/>
   <arg name="compression" default="lz4" doc="bag compression: none, lz4 or bz2"/>
+  <arg name="mapping" default="true" doc="run the maps (launch/include/visual_map.launch); RESULTS/map/ is written at the end"/>
+  <arg name="mapping_rounds" default="1"
+       doc="rounds mapped before /visual_map/set_mapping switches mapping off (the paper: 1); 0 = map every round"/>
+  <arg name="map_dir" default="" doc="map directory loaded at start ('' = start empty)"/>
   <!-- Take-off pose (the simulator's, and the EKF's initial pose): landmark A, heading +x. -->
   <arg name="start_x" default="0.0"/>
   <arg name="start_y" default="1.0"/>
@@ -64,8 +69,14 @@
     <arg name="localization" value="$(arg localization)"/>
   </include>
 
-  <!-- Mapping (visual_map) and the localizer go here as they arrive; the recorder already lists
-       /localizer/pose and /localizer/result. -->
+  <!-- Mapping (visual_map): the feature extractor and the mapper, saving RESULTS/map/ at the end.
+       The localizer goes here as it arrives; the recorder already lists /localizer/pose and
+       /localizer/result. -->
+  <include if="$(arg mapping)" file="$(dirname)/include/visual_map.launch">
+    <arg name="save_dir" value="$(arg results)/map"/>
+    <arg name="map_dir" value="$(arg map_dir)"/>
+    <arg name="mapping_rounds" value="$(arg mapping_rounds)"/>
+  </include>
 
   <include file="$(dirname)/include/autopilot.launch">
     <arg name="flight_file" value="$(arg flight_file)"/>
