@@ -30,4 +30,5 @@
   <test_depend>ardrone_ekf</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

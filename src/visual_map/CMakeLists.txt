@@ -84,13 +84,21 @@ add_executable(bench_floor_geometry bench/bench_floor_geometry.cpp)
 target_link_libraries(bench_floor_geometry ${PROJECT_NAME}_core)
 target_compile_options(bench_floor_geometry PRIVATE ${VISUAL_MAP_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
+# The maps' per-frame work, memory and window query (scripts/bench runs it as bench_visual_map --out DIR).
+add_executable(bench_${PROJECT_NAME} bench/bench_visual_map.cpp test/unit/synthetic_floor.cpp)
+target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_core)
+target_compile_options(bench_${PROJECT_NAME} PRIVATE ${VISUAL_MAP_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS feature_extractor ${PROJECT_NAME}_node bench_floor_geometry
+install(TARGETS bench_floor_geometry bench_${PROJECT_NAME} feature_extractor ${PROJECT_NAME}_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+catkin_install_python(PROGRAMS scripts/mapping_rounds
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
@@ -118,6 +126,6 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # The shipped configuration validates.
   target_compile_definitions(test_params PRIVATE
-    VISUAL_MAP_CONFIG_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/visual_map.yaml")
+    VISUAL_MAP_CONFIG_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/${PROJECT_NAME}.yaml")
   ardrone_check_core(${PROJECT_NAME}_core)
 endif()

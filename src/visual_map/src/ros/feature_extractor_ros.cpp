@@ -33,12 +33,19 @@ FeatureExtractorRos::FeatureExtractorRos(ros::NodeHandle nh, ros::NodeHandle pri
     extractor_->setMask(mask);
   }
   features_pub_ = nh_.advertise<ardrone_msgs::FrameFeatures>("visual_map/frame_features", 10);
-  image_sub_ = it_.subscribe("ardrone/bottom/image_raw", 5, &FeatureExtractorRos::onImage, this);
+  image_sub_ = it_.subscribe("ardrone/bottom/image_raw", 10, &FeatureExtractorRos::onImage, this);
   updater_.setHardwareID("visual_map");
   updater_.add("feature_extractor", this, &FeatureExtractorRos::diagnose);
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.update(); });
   ROS_INFO_NAMED(kLogger, "feature_extractor: %s, budget %d keypoints", params_.detector.c_str(),
                  params_.extractor.max_keypoints);
+}
+
+FeatureExtractorRos::~FeatureExtractorRos()
+{
+  ROS_INFO_NAMED(kLogger, "feature_extractor: %lu frames, %lu refused, %lu lost before the callback, %.2f ms mean",
+                 static_cast<unsigned long>(frames_), static_cast<unsigned long>(refused_),  // NOLINT
+                 static_cast<unsigned long>(dropped_), frames_ ? ms_sum_ / frames_ : 0.0);   // NOLINT
 }
 
 void FeatureExtractorRos::onImage(const sensor_msgs::ImageConstPtr& msg)

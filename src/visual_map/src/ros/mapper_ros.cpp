@@ -154,8 +154,8 @@ MapperRos::MapperRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   elevation_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("visual_map/elevation_cloud", 1, true);
 
   info_sub_ = nh_.subscribe("ardrone/bottom/camera_info", 5, &MapperRos::onCameraInfo, this);
-  image_sub_ = nh_.subscribe("ardrone/bottom/image_raw", 5, &MapperRos::onImage, this);
-  features_sub_ = nh_.subscribe("visual_map/frame_features", 10, &MapperRos::onFeatures, this);
+  image_sub_ = nh_.subscribe("ardrone/bottom/image_raw", 10, &MapperRos::onImage, this);
+  features_sub_ = nh_.subscribe("visual_map/frame_features", 20, &MapperRos::onFeatures, this);
   sonar_sub_ = nh_.subscribe("ardrone/sonar", 50, &MapperRos::onSonar, this);
 
   set_mapping_srv_ = nh_.advertiseService("visual_map/set_mapping", &MapperRos::onSetMapping, this);

@@ -26,9 +26,10 @@ cv::Vec3f SyntheticFloor::sample(const Eigen::Vector2d& p) const
 }
 
 SyntheticFloor makeFloor(double width_m, double height_m, const std::vector<Eigen::Vector2d>& landmarks_m,
-                         unsigned seed)
+                         unsigned seed, double resolution_m)
 {
   SyntheticFloor f;
+  f.resolution_m = resolution_m;
   f.origin_m = Eigen::Vector2d(-0.5 * width_m, -0.5 * height_m);
   f.landmarks_m = landmarks_m;
   const int w = static_cast<int>(std::lround(width_m / f.resolution_m));

@@ -27,9 +27,9 @@ struct SyntheticFloor
   cv::Vec3f sample(const Eigen::Vector2d& p_world_m) const;
 };
 
-// width_m x height_m floor centred on the origin, deterministic for a seed.
+// width_m x height_m floor centred on the origin, deterministic for a seed (resolution_m per pixel).
 SyntheticFloor makeFloor(double width_m, double height_m, const std::vector<Eigen::Vector2d>& landmarks_m,
-                         unsigned seed = 7);
+                         unsigned seed = 7, double resolution_m = 0.002);
 
 // What `camera` sees of the floor at T_world_camera (pixel rays through the camera's distortion),
 // RGB CV_8UC3.

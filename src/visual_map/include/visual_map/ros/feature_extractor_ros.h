@@ -22,6 +22,7 @@ class FeatureExtractorRos
 {
 public:
   FeatureExtractorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~FeatureExtractorRos();  // logs the counters
 
 private:
   void onImage(const sensor_msgs::ImageConstPtr& msg);
