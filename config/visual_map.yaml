@@ -17,6 +17,10 @@ mapper:
   map_dir: ""                    # map directory loaded at start ("" = start empty). Default "".
   save_dir: ""                   # default directory of /visual_map/save and of save_on_exit. Default "".
   save_on_exit: false            # write the maps to save_dir at shutdown. Default false.
+  pose_frame: ""                 # "" = pose of each message's sensor frame from tf (the EKF's map -> ... -> sensor);
+                                 # a frame name (e.g. the simulator's ground_truth) = that frame's pose times the
+                                 # static mount base_frame -> sensor: maps on another pose source. Default "".
+  base_frame: base_link          # frame the sensor mounts are given in (used with pose_frame). Default base_link.
   tf_timeout_s: 0.2              # s (0..2), how long to wait for the pose at a message's stamp. Default 0.2.
   publish_period_s: 1.0          # s (> 0), period of the display topics and diagnostics. Default 1.0.
   snapshot_period_s: 5.0         # s (> 0), latched full /visual_map/feature_cells_snapshot at most this often. Default 5.0.

@@ -10,6 +10,7 @@
   <arg name="save_dir" default="" doc="where the maps are written at shutdown and by /visual_map/save without a directory"/>
   <arg name="save_on_exit" default="$(eval arg('save_dir') != '')"/>
   <arg name="mapping" default="true" doc="map from the start"/>
+  <arg name="pose_frame" default="" doc="'' = the sensors' tf (the EKF); ground_truth = the simulator's truth"/>
   <arg name="mapping_rounds" default="0" doc="switch mapping off after this many autopilot rounds (0 = never)"/>
   <arg name="output" default="screen"/>
 
@@ -23,6 +24,7 @@
     <param name="mapper/save_dir" value="$(arg save_dir)"/>
     <param name="mapper/save_on_exit" value="$(arg save_on_exit)"/>
     <param name="mapper/mapping" value="$(arg mapping)"/>
+    <param name="mapper/pose_frame" value="$(arg pose_frame)"/>
   </node>
 
   <node if="$(eval int(arg('mapping_rounds')) > 0)" pkg="visual_map" type="mapping_rounds" name="mapping_rounds"

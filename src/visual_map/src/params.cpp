@@ -42,6 +42,8 @@ void declareParams(ardrone_common::ParamSchema& s, MapperNodeParams& p)
   s.add("mapper/map_dir", p.map_dir).doc("map directory loaded at start, '' = none");
   s.add("mapper/save_dir", p.save_dir).doc("default directory of save and save_on_exit");
   s.add("mapper/save_on_exit", p.save_on_exit).doc("save the maps to save_dir at shutdown");
+  s.add("mapper/pose_frame", p.pose_frame).doc("'' = tf of the sensor; else this frame's pose times the mount");
+  s.add("mapper/base_frame", p.base_frame).doc("frame the sensor mounts are given in (with pose_frame)");
   s.add("mapper/tf_timeout_s", p.tf_timeout_s).unit("s").range(0.0, 2.0).doc("wait for the pose at a stamp");
   s.add("mapper/publish_period_s", p.publish_period_s).unit("s").above(0.0).doc("period of the display topics");
   s.add("mapper/snapshot_period_s", p.snapshot_period_s).unit("s").above(0.0).doc("full feature snapshot period");
@@ -75,6 +77,9 @@ void declareParams(ardrone_common::ParamSchema& s, MapperNodeParams& p)
 void MapperNodeParams::validate()
 {
   ardrone_common::requireFrameId("mapper/map_frame", map_frame);
+  ardrone_common::requireFrameId("mapper/base_frame", base_frame);
+  if (!pose_frame.empty())
+    ardrone_common::requireFrameId("mapper/pose_frame", pose_frame);
   texture.overlap = overlapPolicyFromString(texture_overlap);
   features.policy = cellPolicyFromString(feature_policy);
   features.floor_z_m = texture.floor_z_m;

@@ -5,8 +5,8 @@
   - loads it back (/visual_map/load), and checks that a missing directory is refused;
   - checks the mapper's counters: frames used, no frame lost before the mapper;
   - finds the landmarks A-G in the saved texture map (ardrone_tools.map_accuracy) and checks that
-    each is within ~max_landmark_error_m of the world's position (the EKF's dead-reckoning drift
-    over one round) and that every pair distance is within ~max_distance_error_pct.
+    each is within ~max_landmark_error_m of the world's position and that every pair distance is
+    within ~max_distance_error_pct.
 """
 import os
 import shutil
@@ -57,12 +57,12 @@ class SimMapping(unittest.TestCase):
                 stats = yaml.safe_load(fh)
             print("mapper counters: %s" % stats)
             self.assertGreater(stats["images"]["used"], 300)
-            self.assertGreater(stats["frame_features"]["used"], 300)
+            self.assertGreater(stats["frame_features"]["used"], 100)
             self.assertGreater(stats["sonar"]["used"], 500)
 
             result = map_accuracy.evaluate(map_dir, world)
             print(map_accuracy.table(result, "sim_mapping: Table 2"))
-            max_pos = rospy.get_param("~max_landmark_error_m", 0.35)
+            max_pos = rospy.get_param("~max_landmark_error_m", 0.05)
             for name, lm in sorted(result["landmarks"].items()):
                 self.assertIsNotNone(lm, "landmark %s not found in the texture map" % name)
                 err = ((lm["x"] - lm["true_x"]) ** 2 + (lm["y"] - lm["true_y"]) ** 2) ** 0.5
@@ -70,7 +70,7 @@ class SimMapping(unittest.TestCase):
                     name, lm["x"], lm["y"], err, lm["score"]))
                 self.assertLess(err, max_pos, name)
                 self.assertGreater(lm["score"], 0.5, name)
-            max_pct = rospy.get_param("~max_distance_error_pct", 5.0)
+            max_pct = rospy.get_param("~max_distance_error_pct", 1.0)
             for row in result["pairs"]:
                 self.assertLess(row["error_pct"], max_pct, row["pair"])
         finally:

@@ -27,11 +27,14 @@ struct ExtractorNodeParams
 struct MapperNodeParams
 {
   std::string map_frame = "map";
-  bool mapping = true;                 // map from the start (false: wait for /visual_map/set_mapping)
-  std::string map_dir;                 // map directory loaded at start; "" = start empty
-  std::string save_dir;                // default directory of /visual_map/save and of save_on_exit
-  bool save_on_exit = false;           // write the maps to save_dir at shutdown
-  double tf_timeout_s = 0.2;           // wait for the pose at a frame's stamp at most this long
+  bool mapping = true;        // map from the start (false: wait for /visual_map/set_mapping)
+  std::string map_dir;        // map directory loaded at start; "" = start empty
+  std::string save_dir;       // default directory of /visual_map/save and of save_on_exit
+  bool save_on_exit = false;  // write the maps to save_dir at shutdown
+  double tf_timeout_s = 0.2;  // wait for the pose at a frame's stamp at most this long
+  std::string pose_frame;     // "" = pose of the sensor frame itself; else this frame's pose (e.g. the simulator's
+                              // ground_truth) times the static mount base_frame -> sensor
+  std::string base_frame = "base_link";
   double publish_period_s = 1.0;       // texture, clouds, markers and diagnostics
   double snapshot_period_s = 5.0;      // latched full feature-cell snapshot, at most this often
   int texture_image_max_px = 2048;     // /visual_map/texture is downscaled to this edge

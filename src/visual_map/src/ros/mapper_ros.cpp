@@ -191,9 +191,22 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
 {
   try
   {
-    const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(params_.map_frame, frame, stamp, ros::Duration(params_.tf_timeout_s));
-    *T = ros_conversions::toIsometry(t.transform);
+    if (params_.pose_frame.empty())
+    {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_.lookupTransform(params_.map_frame, frame, stamp, ros::Duration(params_.tf_timeout_s));
+      *T = ros_conversions::toIsometry(t.transform);
+    }
+    else
+    {
+      // Another pose source for the same drone (the simulator's truth): its pose at the stamp, and
+      // the sensor's static mount.
+      const geometry_msgs::TransformStamped body =
+          tf_buffer_.lookupTransform(params_.map_frame, params_.pose_frame, stamp, ros::Duration(params_.tf_timeout_s));
+      const geometry_msgs::TransformStamped mount =
+          tf_buffer_.lookupTransform(params_.base_frame, frame, ros::Time(0), ros::Duration(params_.tf_timeout_s));
+      *T = ros_conversions::toIsometry(body.transform) * ros_conversions::toIsometry(mount.transform);
+    }
   }
   catch (const tf2::ExtrapolationException& e)
   {
