@@ -520,37 +520,54 @@ void MapperRos::publishElevation()
       zmin = std::min(zmin, v.centre_m.z());
       zmax = std::max(zmax, v.centre_m.z());
     }
-    // One CUBE_LIST per voxel size (octomap_server: one per depth), ids by size rank.
+    // One CUBE_LIST per voxel size (octomap_server: one per depth), coloured by height; the voxels
+    // of the floor itself (within one voxel of floor_z_m) go into their own translucent list, so
+    // that they do not hide the textured floor.
+    const double floor = params_.texture.floor_z_m, res = params_.elevation.resolution_m;
     std::map<double, visualization_msgs::Marker> by_size;
+    visualization_msgs::Marker floor_marker;
     for (const Voxel& v : voxels)
     {
-      visualization_msgs::Marker& m = by_size[v.size_m];
       geometry_msgs::Point p;
       p.x = v.centre_m.x();
       p.y = v.centre_m.y();
       p.z = v.centre_m.z();
+      if (v.size_m <= res + 1e-9 && std::abs(v.centre_m.z() - floor) <= res)
+      {
+        floor_marker.points.push_back(p);
+        continue;
+      }
+      visualization_msgs::Marker& m = by_size[v.size_m];
       m.points.push_back(p);
       m.colors.push_back(heightColor((v.centre_m.z() - zmin) / std::max(1e-6, zmax - zmin)));
     }
     visualization_msgs::MarkerArray array;
     visualization_msgs::Marker clear;
     clear.action = visualization_msgs::Marker::DELETEALL;
-    clear.ns = "elevation";
     array.markers.push_back(clear);
-    int id = 0;
-    for (auto& kv : by_size)
+    auto finish = [&](visualization_msgs::Marker& m, const std::string& ns, int id, double size)
     {
-      visualization_msgs::Marker& m = kv.second;
       m.header.stamp = now;
       m.header.frame_id = params_.map_frame;
-      m.ns = "elevation";
-      m.id = id++;
+      m.ns = ns;
+      m.id = id;
       m.type = visualization_msgs::Marker::CUBE_LIST;
       m.action = visualization_msgs::Marker::ADD;
       m.pose.orientation.w = 1.0;
-      m.scale.x = m.scale.y = m.scale.z = kv.first;
-      m.color.a = 1.0;
+      m.scale.x = m.scale.y = m.scale.z = size;
       array.markers.push_back(m);
+    };
+    int id = 0;
+    for (auto& kv : by_size)
+    {
+      kv.second.color.a = 1.0;
+      finish(kv.second, "elevation", id++, kv.first);
+    }
+    if (!floor_marker.points.empty())
+    {
+      floor_marker.color.r = floor_marker.color.g = floor_marker.color.b = 0.6f;
+      floor_marker.color.a = 0.15f;
+      finish(floor_marker, "elevation_floor", 0, res);
     }
     markers_pub_.publish(array);
   }
