@@ -1,9 +1,12 @@
-// Benchmark of the maps' per-frame work on one core: feature extraction (SIFT), texture warp,
+// Benchmark of the maps' per-frame work on one core (thread CPU time, and wall time, which on a
+// shared machine includes waiting for the CPU): feature extraction (SIFT), texture warp,
 // feature-map update (cast to the floor + eq. 9-10) and elevation insert (one sonar cone), median
 // and p99 at 176x144, 320x240 and 640x360; the memory of a 20 x 20 m map; and the window query
 // on maps of 100 m^2 and 10,000 m^2 (same density, same 2 x 2 m window). Frames are rendered from
 // a synthetic floor with exact poses. Prints a table and writes DIR/visual_map.json.
+#include <time.h>
 #include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -27,6 +30,25 @@ using visual_map::test::bottomCameraAt;
 double msSince(Clock::time_point t0)
 {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// CPU time of this thread, ms: the cost of the work itself, whatever else the machine runs.
+double threadCpuMs()
+{
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Times one call: CPU ms into cpu, wall ms into wall.
+template <typename F>
+void timed(F f, std::vector<double>* cpu, std::vector<double>* wall)
+{
+  const double c0 = threadCpuMs();
+  const auto t0 = Clock::now();
+  f();
+  wall->push_back(msSince(t0));
+  cpu->push_back(threadCpuMs() - c0);
 }
 
 double percentile(std::vector<double> v, double p)
@@ -81,38 +103,51 @@ int main(int argc, char** argv)
     visual_map::TextureMap texture;
     visual_map::FeatureMap features;
     visual_map::ElevationMap elevation;
-    std::vector<double> t_extract, t_warp, t_update, t_elev, total;
+    std::vector<double> c_extract, c_warp, c_update, c_elev, w_extract, w_warp, w_update, w_elev, c_total, w_total;
     double keypoints = 0;
     for (int i = 0; i < frames; ++i)
     {
-      auto t0 = Clock::now();
       visual_map::FrameFeatureSet f;
-      extractor.extract(images[i], &f);
-      t_extract.push_back(msSince(t0));
+      timed([&] { extractor.extract(images[i], &f); }, &c_extract, &w_extract);
       keypoints += f.keypoints.size();
-      t0 = Clock::now();
-      texture.insert(images[i], cam, poses[i]);
-      t_warp.push_back(msSince(t0));
-      t0 = Clock::now();
-      features.update(visual_map::castToFloor(cam, poses[i], f), sift);
-      t_update.push_back(msSince(t0));
-      t0 = Clock::now();
-      elevation.insertRange(sonarAt(poses[i]), poses[i].translation().z(), 0.52, 0.0, 6.0);
-      t_elev.push_back(msSince(t0));
-      total.push_back(t_extract.back() + t_warp.back() + t_update.back() + t_elev.back());
+      timed([&] { texture.insert(images[i], cam, poses[i]); }, &c_warp, &w_warp);
+      timed([&] { features.update(visual_map::castToFloor(cam, poses[i], f), sift); }, &c_update, &w_update);
+      timed([&] { elevation.insertRange(sonarAt(poses[i]), poses[i].translation().z(), 0.52, 0.0, 6.0); }, &c_elev,
+            &w_elev);
+      c_total.push_back(c_extract.back() + c_warp.back() + c_update.back() + c_elev.back());
+      w_total.push_back(w_extract.back() + w_warp.back() + w_update.back() + w_elev.back());
     }
     const std::string r = std::to_string(sz.w) + "x" + std::to_string(sz.h);
-    auto add = [&](const std::string& what, const std::vector<double>& v)
+    auto add = [&](const std::string& what, const std::vector<double>& cpu, const std::vector<double>& wall)
     {
-      report.add(what + "_median_ms_" + r, percentile(v, 0.5), "ms");
-      report.add(what + "_p99_ms_" + r, percentile(v, 0.99), "ms");
+      report.add(what + "_median_cpu_ms_" + r, percentile(cpu, 0.5), "ms");
+      report.add(what + "_p99_cpu_ms_" + r, percentile(cpu, 0.99), "ms");
+      report.add(what + "_median_wall_ms_" + r, percentile(wall, 0.5), "ms");
+      report.add(what + "_p99_wall_ms_" + r, percentile(wall, 0.99), "ms");
     };
-    add("extraction_sift", t_extract);
-    add("texture_warp", t_warp);
-    add("feature_update", t_update);
-    add("elevation_insert", t_elev);
-    add("total", total);
+    add("extraction_sift", c_extract, w_extract);
+    add("texture_warp", c_warp, w_warp);
+    add("feature_update", c_update, w_update);
+    add("elevation_insert", c_elev, w_elev);
+    add("total", c_total, w_total);
     report.add("sift_keypoints_mean_" + r, keypoints / frames, "");
+    // The binary alternatives, extraction only.
+    for (const visual_map::DetectorType type : {visual_map::DetectorType::kOrb, visual_map::DetectorType::kAkaze})
+    {
+      visual_map::ExtractorParams p;
+      p.type = type;
+      const visual_map::FeatureExtractor other(p);
+      std::vector<double> cpu, wall;
+      for (int i = 0; i < frames; ++i)
+      {
+        visual_map::FrameFeatureSet f;
+        timed([&] { other.extract(images[i], &f); }, &cpu, &wall);
+      }
+      std::string name = visual_map::toString(type);
+      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+      report.add("extraction_" + name + "_median_cpu_ms_" + r, percentile(cpu, 0.5), "ms");
+      report.add("extraction_" + name + "_p99_cpu_ms_" + r, percentile(cpu, 0.99), "ms");
+    }
   }
 
   // A 20 x 20 m map: texture from a lawnmower of 176x144 frames, every cell of the feature map
@@ -178,18 +213,19 @@ int main(int argc, char** argv)
     for (int i = 0; i < 2000; ++i)
     {
       const Eigen::Vector2d c(centre(rng), centre(rng));
-      const auto t0 = Clock::now();
+      const double c0 = threadCpuMs();
       found += map.queryWindow(c - Eigen::Vector2d(1, 1), c + Eigen::Vector2d(1, 1)).size();
-      t.push_back(msSince(t0) * 1000.0);
+      t.push_back((threadCpuMs() - c0) * 1000.0);
     }
     const std::string m2 = side < 50 ? "100m2" : "10000m2";
-    report.add("window_query_2x2m_median_us_" + m2, percentile(t, 0.5), "us");
-    report.add("window_query_2x2m_p99_us_" + m2, percentile(t, 0.99), "us");
+    report.add("window_query_2x2m_median_cpu_us_" + m2, percentile(t, 0.5), "us");
+    report.add("window_query_2x2m_p99_cpu_us_" + m2, percentile(t, 0.99), "us");
     report.add("window_query_cells_found_mean_" + m2, static_cast<double>(found) / t.size(), "");
     report.add("window_query_map_cells_" + m2, static_cast<double>(map.size()), "");
   }
-  report.add("window_query_ratio_10000_over_100",
-             report.value("window_query_2x2m_median_us_10000m2") / report.value("window_query_2x2m_median_us_100m2"),
-             "");
+  report.add(
+      "window_query_ratio_10000_over_100",
+      report.value("window_query_2x2m_median_cpu_us_10000m2") / report.value("window_query_2x2m_median_cpu_us_100m2"),
+      "");
   return ardrone_common::finishBench(report, args);
 }
