@@ -128,4 +128,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_params PRIVATE
     VISUAL_MAP_CONFIG_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/${PROJECT_NAME}.yaml")
   ardrone_check_core(${PROJECT_NAME}_core)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/ros/mapper_contract.test DEPENDENCIES ${PROJECT_NAME}_node)
 endif()

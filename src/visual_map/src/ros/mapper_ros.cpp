@@ -210,8 +210,17 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
   }
   catch (const tf2::ExtrapolationException& e)
   {
-    const std::string what = e.what();
-    *reason = what.find("past") != std::string::npos ? "no_pose_too_old" : "no_pose_too_new";
+    // Older or newer than what the buffer holds: compare with the latest pose of the chain.
+    const std::string& target = params_.pose_frame.empty() ? frame : params_.pose_frame;
+    bool old = std::string(e.what()).find("past") != std::string::npos;
+    try
+    {
+      old = stamp < tf_buffer_.lookupTransform(params_.map_frame, target, ros::Time(0)).header.stamp;
+    }
+    catch (const tf2::TransformException&)
+    {
+    }
+    *reason = old ? "no_pose_too_old" : "no_pose_too_new";
     ROS_WARN_THROTTLE_NAMED(5.0, kLogger, "no pose of %s at %.3f: %s", frame.c_str(), stamp.toSec(), e.what());
     return false;
   }
