@@ -1,6 +1,7 @@
 #include "visual_map/ros/feature_extractor_ros.h"
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include <cv_bridge/cv_bridge.h>
@@ -43,9 +44,10 @@ FeatureExtractorRos::FeatureExtractorRos(ros::NodeHandle nh, ros::NodeHandle pri
 
 FeatureExtractorRos::~FeatureExtractorRos()
 {
-  ROS_INFO_NAMED(kLogger, "feature_extractor: %lu frames, %lu refused, %lu lost before the callback, %.2f ms mean",
-                 static_cast<unsigned long>(frames_), static_cast<unsigned long>(refused_),  // NOLINT
-                 static_cast<unsigned long>(dropped_), frames_ ? ms_sum_ / frames_ : 0.0);   // NOLINT
+  // At shutdown rosconsole may already be gone: the counters go to stderr.
+  std::fprintf(stderr, "feature_extractor: %lu frames, %lu refused, %lu lost before the callback, %.2f ms mean\n",
+               static_cast<unsigned long>(frames_), static_cast<unsigned long>(refused_),  // NOLINT
+               static_cast<unsigned long>(dropped_), frames_ ? ms_sum_ / frames_ : 0.0);   // NOLINT
 }
 
 void FeatureExtractorRos::onImage(const sensor_msgs::ImageConstPtr& msg)

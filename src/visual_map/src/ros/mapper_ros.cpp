@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -178,12 +179,13 @@ MapperRos::~MapperRos()
   try
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    ROS_INFO_NAMED(kLogger, "%s", save(params_.save_dir).c_str());
-    ROS_INFO_NAMED(kLogger, "counters:\n%s", statsYaml().c_str());
+    // At shutdown rosconsole may already be gone: the summary goes to stderr.
+    const std::string saved = save(params_.save_dir);
+    std::fprintf(stderr, "visual_map: %s\n%s", saved.c_str(), statsYaml().c_str());
   }
   catch (const std::exception& e)
   {
-    ROS_ERROR_NAMED(kLogger, "save on exit failed: %s", e.what());
+    std::fprintf(stderr, "visual_map: save on exit failed: %s\n", e.what());
   }
 }
 
