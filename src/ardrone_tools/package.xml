@@ -35,4 +35,5 @@
   <test_depend>ardrone_driver</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rostest</test_depend>
 </package>
