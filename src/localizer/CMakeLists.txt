@@ -40,6 +40,11 @@ add_library(${PROJECT_NAME}_synthetic STATIC test/common/synthetic_floor.cpp)
 target_link_libraries(${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_synthetic PRIVATE ${LOCALIZER_WARNINGS})
 
+add_executable(bench_${PROJECT_NAME} bench/bench_localizer.cpp)
+target_include_directories(bench_${PROJECT_NAME} PRIVATE test/common)
+target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core)
+target_compile_options(bench_${PROJECT_NAME} PRIVATE ${LOCALIZER_WARNINGS})
+
 add_executable(bench_${PROJECT_NAME}_ransac bench/bench_localizer_ransac.cpp)
 target_link_libraries(bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_core)
 target_compile_options(bench_${PROJECT_NAME}_ransac PRIVATE ${LOCALIZER_WARNINGS})
@@ -49,7 +54,7 @@ install(TARGETS ${PROJECT_NAME}_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_${PROJECT_NAME}_ransac
+install(TARGETS bench_${PROJECT_NAME} bench_${PROJECT_NAME}_ransac
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/

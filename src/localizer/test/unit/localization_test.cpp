@@ -42,6 +42,7 @@ class SmallMap : public ::testing::Test
 protected:
   static void SetUpTestSuite()
   {
+    cv::setNumThreads(1);  // the suite shares two cores
     floor_ = std::make_unique<synthetic::Floor>(
         synthetic::Floor::generate(Eigen::Vector2d(-2.5, -2.5), Eigen::Vector2d(2.5, 2.5), 0.004, 7));
     renderer_ = std::make_unique<synthetic::Renderer>(*floor_, synthetic::intrinsics(176, 144));
@@ -358,6 +359,29 @@ TEST_F(SmallMap, LostAfterNFailedFramesThenFoundAgain)
   EXPECT_NEAR(r.corrected.y_m, t.p_m.y(), 0.01);
 }
 
+TEST_F(SmallMap, BinaryDescriptorsRelocalizeThroughLsh)
+{
+  const DronePose t = truth();
+  const Frame frame = synthetic::toFrame(synthetic::extract(renderer_->render(t), Detector::kOrb), 1.0);
+  DronePose e = t;
+  e.p_m.x() -= 1.2;
+  e.p_m.y() += 0.5;
+  e.yaw_rad -= 0.6;
+  for (Mode mode : {Mode::kPaper, Mode::kRefined})
+  {
+    SCOPED_TRACE(toString(mode));
+    auto loc = make(mode);
+    // 3 sigma = 3 m is beyond the window's 2 m maximum: lost at once, whole-map search.
+    const LocalizationOutcome r = loc->process(frame, synthetic::estimateFrom(e, 1.0, 0.5), *orb_map_);
+    ASSERT_EQ(r.status, Status::kRelocalized) << r.message;
+    EXPECT_TRUE(r.lost);
+    EXPECT_EQ(r.map_features, orb_map_->size());
+    EXPECT_NEAR(r.corrected.x_m, t.p_m.x(), 0.02);
+    EXPECT_NEAR(r.corrected.y_m, t.p_m.y(), 0.02);
+    EXPECT_NEAR(angleDiff(r.corrected.yaw_rad, t.yaw_rad), 0.0, deg(1.0));
+  }
+}
+
 TEST_F(SmallMap, BadInputGivesAClearStatusAndNoFix)
 {
   const DronePose t = truth();
@@ -458,6 +482,7 @@ class LargeMap : public ::testing::Test
 protected:
   static void SetUpTestSuite()
   {
+    cv::setNumThreads(1);  // the suite shares two cores
     floor_ = std::make_unique<synthetic::Floor>(
         synthetic::Floor::generate(Eigen::Vector2d(-10.5, -10.5), Eigen::Vector2d(10.5, 10.5), 0.006, 11));
     synthetic::Renderer mapper(*floor_, synthetic::intrinsics(320, 240));
