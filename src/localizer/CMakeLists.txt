@@ -5,14 +5,32 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-find_package(catkin REQUIRED COMPONENTS visual_map)
+set(LOCALIZER_CATKIN_DEPS
+  ardrone_msgs
+  cv_bridge
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  image_transport
+  nav_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+  std_msgs
+  tf2
+  tf2_ros
+  visual_map
+  visualization_msgs
+)
+find_package(catkin REQUIRED COMPONENTS ${LOCALIZER_CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc features2d flann)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS visual_map
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS ${LOCALIZER_CATKIN_DEPS}
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -23,6 +41,7 @@ set(LOCALIZER_WARNINGS -Wall -Wextra -Werror)
 
 # ROS-free core: the localizer's feature-map copy and window query, brute-force matching
 # (eq. 11-12), translation RANSAC (eq. 13-17), Kabsch yaw, rigid refit, relocalization index.
+# It links visual_map_core only (no ROS library).
 add_library(${PROJECT_NAME}_core
   src/descriptor_matching.cpp
   src/feature_map.cpp
@@ -31,11 +50,29 @@ add_library(${PROJECT_NAME}_core
   src/rigid_fit.cpp
   src/translation_ransac.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LOCALIZER_WARNINGS})
 
-# Synthetic floors, rendered frames and maps with real SIFT/ORB features, shared by the gtests
-# and the benchmark (not installed).
+# ROS layer: conversions, parameter reader, the wrapper class shared by node and nodelet.
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/localizer_node.cpp
+  src/ros/param_reader.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${LOCALIZER_WARNINGS})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(${PROJECT_NAME}_node src/nodes/localizer_node.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${LOCALIZER_WARNINGS})
+
+add_library(${PROJECT_NAME}_nodelet src/ros/localizer_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_nodelet PRIVATE ${LOCALIZER_WARNINGS})
+
+# Synthetic floors, rendered frames and maps with real SIFT/ORB features, shared by the tests and
+# the benchmark (not installed).
 add_library(${PROJECT_NAME}_synthetic STATIC test/common/synthetic_floor.cpp)
 target_link_libraries(${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_synthetic PRIVATE ${LOCALIZER_WARNINGS})
@@ -49,16 +86,19 @@ add_executable(bench_${PROJECT_NAME}_ransac bench/bench_localizer_ransac.cpp)
 target_link_libraries(bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_core)
 target_compile_options(bench_${PROJECT_NAME}_ransac PRIVATE ${LOCALIZER_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_${PROJECT_NAME} bench_${PROJECT_NAME}_ransac
+install(TARGETS bench_${PROJECT_NAME} bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(FILES nodelet_plugins.xml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 
 if(CATKIN_ENABLE_TESTING)
@@ -71,4 +111,18 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_${PROJECT_NAME}_core PRIVATE test/common)
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME}_core PRIVATE ${LOCALIZER_WARNINGS})
+
+  # The shipped config/localizer.yaml loads and validates.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_${PROJECT_NAME}_config test/ros/config.test test/ros/config_test.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_config ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_compile_options(test_${PROJECT_NAME}_config PRIVATE ${LOCALIZER_WARNINGS})
+
+  # Node contract on synthetic messages (frames, cells, camera_info, tf).
+  add_rostest_gtest(test_${PROJECT_NAME}_node_contract test/ros/node_contract.test test/ros/node_contract_test.cpp)
+  target_include_directories(test_${PROJECT_NAME}_node_contract PRIVATE test/common)
+  target_link_libraries(test_${PROJECT_NAME}_node_contract ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core
+    ${catkin_LIBRARIES})
+  target_compile_options(test_${PROJECT_NAME}_node_contract PRIVATE ${LOCALIZER_WARNINGS})
+  add_dependencies(test_${PROJECT_NAME}_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 endif()

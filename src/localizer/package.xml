@@ -7,14 +7,35 @@
     brute-force descriptor matching of eq. 11-12 against a window of the feature map sized from
     the EKF's covariance, the translation-only RANSAC of eq. 13-17, the Kabsch yaw correction, a
     refined mode (ratio test, rigid least-squares refit, covariance from the inliers) and
-    relocalization over the whole map, as a ROS-free core.
+    relocalization over the whole map, as a ROS-free core; a node and a nodelet around it.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>ardrone_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>image_transport</depend>
   <depend>libopencv-dev</depend>
+  <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>visual_map</depend>
+  <depend>visualization_msgs</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

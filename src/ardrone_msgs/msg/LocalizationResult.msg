@@ -3,9 +3,13 @@
 Header header                       # stamp: the camera frame's stamp; frame_id: map
 bool success                        # true when a fix was published on /localizer/pose
 string status                       # why not, when success is false (few features, low confidence, ...)
+string mode                         # paper or refined (config/localizer.yaml)
+bool lost                           # the localizer is lost after this frame (whole-map search)
+bool found                          # this frame ended a lost spell
+bool relocalized                    # the fix comes from the whole-map search, not the window
 
 uint32 frame_features               # features extracted from the frame
-uint32 map_features                 # feature-map cells inside the search window
+uint32 map_features                 # feature-map cells searched (the window, or the whole map when lost)
 uint32 matches                      # descriptor matches (eq. 11)
 uint32 inliers                      # matches consistent with the best translation
 uint32 ransac_iterations            # iterations performed

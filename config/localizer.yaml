@@ -1,0 +1,112 @@
+# Parameters of the localizer (frame-to-map matching, Dijkshoorn & Visser 2011, section 3.4), loaded into
+# the node's private namespace by launch/include/localizer.launch. Every key is optional; the value written
+# here is the default. Unknown keys are reported with a warning; a mistyped key stops the node.
+#
+# Per frame: the keypoints of /visual_map/frame_features are cast to the floor with the EKF's pose at the
+# frame's stamp (eq. 5-6), matched against the feature-map cells inside a window around them (eq. 11-12),
+# and the translation between both sets is estimated with RANSAC (eq. 13-17). A fix goes to the EKF on
+# /localizer/pose; every frame's outcome goes to /localizer/result.
+
+# ---- Mode ----------------------------------------------------------------------------------------------
+# paper: section 3.4 as written (nearest-neighbour matching, T of the best 3-pair sample, fix when c_T >
+#   fix_confidence, Kabsch yaw on the inliers when c_T > yaw_confidence, covariance from eq. 15-16).
+# refined: ratio test / cross-check, the same RANSAC, then a least-squares rigid refit (x, y, yaw) on all
+#   inliers and a covariance from their residuals. Default: paper.
+mode: paper
+
+# ---- Frame -------------------------------------------------------------------------------------------
+# Fewer keypoints on the floor than this: no attempt, status "few features". Default: 8.
+min_frame_features: 8
+
+# ---- Search window (square, map frame, centred on the frame's features cast with the estimate) ---------
+# Half extent = footprint radius + margin; margin = window_k_sigma * (sigma_xy + radius * sigma_yaw) from
+# the EKF covariance, clamped to [window_min_margin_m, window_max_margin_m] (m). When the wanted margin
+# exceeds the maximum, the localizer is lost and searches the whole map. Defaults: 3.0, 0.25, 2.0.
+window_k_sigma: 3.0
+window_min_margin_m: 0.25
+window_max_margin_m: 2.0
+
+# ---- Matching (refined mode only; paper mode takes every frame feature's nearest map feature) ----------
+# Lowe's ratio: keep a match when best < ratio * second best distance; 0 = off. Default: 0.8.
+refined_ratio: 0.8
+# Keep a match only when it is mutual (the map feature's nearest frame feature too). Default: false.
+refined_cross_check: false
+
+# ---- Translation RANSAC (eq. 13-17) ----------------------------------------------------------------------
+# Hypotheses per frame (every subset when there are fewer). 1000 take ~0.1 ms. Default: 4000.
+ransac_iterations: 4000
+# Pairs per hypothesis, N of eq. 13-16 (the paper: 3). Default: 3.
+ransac_sample_size: 3
+# theta_d of eq. 17 (m; the paper: 200 mm). Default: 0.2.
+theta_d_m: 0.2
+# A pair is an inlier of T when |offset - T| is below this (m). Default: 0.05.
+inlier_threshold_m: 0.05
+# Fewer matches / inliers: no fix. Defaults: 6, 6.
+min_matches: 6
+min_inliers: 6
+# The paper's degenerate case (many frame features matched to one map feature): the inliers must reach
+# this many distinct map features, or there is no fix ("degenerate"). Default: 5.
+min_distinct_map_features: 5
+# c_T of T_best above which a fix is made (both modes). Default: 0.8.
+fix_confidence: 0.8
+# c_T above which paper mode corrects yaw with Kabsch ("exceptionally high"). Default: 0.95.
+yaw_confidence: 0.95
+# A tracking fit asking for a larger yaw correction is refused (rad). Default: 0.2.
+max_yaw_correction_rad: 0.2
+
+# ---- Refined mode: rigid refit ---------------------------------------------------------------------------
+# Inlier threshold of the rigid refit (m), its passes, and the inlier spread below which only the
+# translation is applied (m). Defaults: 0.03, 3, 0.1.
+refined_inlier_threshold_m: 0.03
+refined_iterations: 3
+refined_min_spread_m: 0.1
+
+# ---- Covariance of a fix ---------------------------------------------------------------------------------
+# Floors of the published standard deviations (the fit does not see the map's own error), in m and rad,
+# and paper mode's yaw sigma when it corrects yaw (rad). A component not measured gets variance 1e6 (the
+# EKF ignores variances at or above its unused_variance). Defaults: 0.01, 0.005, 0.02.
+min_sigma_xy_m: 0.01
+min_sigma_yaw_rad: 0.005
+paper_sigma_yaw_rad: 0.02
+
+# ---- Lost and relocalization ------------------------------------------------------------------------------
+# Lost after this many frames in a row without a fix (bad input does not count). Default: 15.
+lost_after_failures: 15
+# While lost, match against the whole map (FLANN kd-trees for float, LSH for binary descriptors) with a
+# rigid two-point RANSAC that allows any yaw. The fixes go to the EKF, which re-anchors through its pose
+# recovery; found again once a fix agrees with the estimate's own window. Default: true.
+relocalization: true
+# Ratio test of the whole-map search. Default: 0.8.
+reloc_ratio: 0.8
+# FLANN leaves (kd-tree) or probes (LSH) visited per query. Default: 64.
+reloc_checks: 64
+# Two-point hypotheses of the rigid RANSAC. Default: 1000.
+reloc_iterations: 1000
+# Its inlier threshold (m) and the inliers a relocalized fix needs. Defaults: 0.04, 12.
+reloc_inlier_threshold_m: 0.04
+reloc_min_inliers: 12
+# While the map keeps changing, rebuild the whole-map index at most this often (s). Default: 2.0.
+reloc_index_min_age_s: 2.0
+
+# ---- Node ----------------------------------------------------------------------------------------------------
+# Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.
+map_frame: map
+base_frame: base_link
+# Wait this long for the EKF's tf map -> base_link at a frame's stamp (s). Default: 0.1.
+tf_timeout_s: 0.1
+# The EKF's odometry, for the covariance that sizes the window. Default: /ardrone_ekf/odometry.
+odometry_topic: /ardrone_ekf/odometry
+# An odometry covariance further than this from the frame's stamp is not used (s). Default: 0.5.
+covariance_max_age_s: 0.5
+# Standard deviations assumed without a usable odometry covariance (m, rad). Defaults: 0.3, 0.05.
+default_sigma_xy_m: 0.3
+default_sigma_yaw_rad: 0.05
+# Publish /localizer/debug_image (keypoints, inliers green, outliers red) on the frame from image_topic
+# (grey when the image is not at hand); drawn only while someone subscribes. Defaults: true,
+# /ardrone/bottom/image_raw.
+debug_image: true
+image_topic: /ardrone/bottom/image_raw
+# Height of the match lines in rviz (m). Default: 0.01.
+marker_z_m: 0.01
+# Diagnostics warn when no frame or no fix came for this long (s). Default: 2.0.
+stale_after_s: 2.0
