@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 set(LOCALIZER_CATKIN_DEPS
+  ardrone_common
   ardrone_msgs
   cv_bridge
   diagnostic_msgs
@@ -50,7 +51,7 @@ add_library(${PROJECT_NAME}_core
   src/rigid_fit.cpp
   src/translation_ransac.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LOCALIZER_WARNINGS})
 
 # ROS layer: conversions, parameter reader, the wrapper class shared by node and nodelet.
@@ -111,6 +112,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_${PROJECT_NAME}_core PRIVATE test/common)
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME}_core PRIVATE ${LOCALIZER_WARNINGS})
+  ardrone_check_core(${PROJECT_NAME}_core)
 
   # The shipped config/localizer.yaml loads and validates.
   find_package(rostest REQUIRED)

@@ -13,6 +13,7 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>ardrone_common</depend>
   <depend>ardrone_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_msgs</depend>

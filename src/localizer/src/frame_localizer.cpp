@@ -43,10 +43,6 @@ TranslationRansacParams ransacParams(const LocalizerParams& p)
   return r;
 }
 
-bool positiveFinite(double v)
-{
-  return v > 0.0 && std::isfinite(v);
-}
 }  // namespace
 
 const char* toString(Mode mode)
@@ -107,74 +103,56 @@ const char* toString(Status status)
   return "unknown";
 }
 
+void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::string& mode)
+{
+  s.add("mode", mode)
+      .oneOf({"paper", "refined"})
+      .doc("paper: section 3.4 as written; refined: ratio test, rigid refit");
+  s.add("min_frame_features", p.min_frame_features).min(1).doc("fewer features on the floor: no attempt");
+  s.add("window_k_sigma", p.window_k_sigma).above(0.0).doc("window margin in sigmas of the estimate");
+  s.add("window_min_margin_m", p.window_min_margin_m).unit("m").above(0.0).doc("smallest window margin");
+  s.add("window_max_margin_m", p.window_max_margin_m).unit("m").above(0.0).doc("largest margin; beyond: lost");
+  s.add("refined_ratio", p.refined_ratio).range(0.0, 1.0).doc("Lowe ratio in refined mode, 0 = off");
+  s.add("refined_cross_check", p.refined_cross_check).doc("mutual matches only in refined mode");
+  s.add("ransac_iterations", p.ransac_iterations).min(1).doc("translation hypotheses per frame");
+  s.add("ransac_sample_size", p.ransac_sample_size).min(1).doc("pairs per hypothesis (the paper: 3)");
+  s.add("theta_d_m", p.theta_d_m).unit("m").above(0.0).doc("theta_d of eq. 17 (the paper: 200 mm)");
+  s.add("inlier_threshold_m", p.inlier_threshold_m).unit("m").above(0.0).doc("inlier distance to T");
+  s.add("min_matches", p.min_matches).min(2).doc("fewer matches: no fix");
+  s.add("min_inliers", p.min_inliers).min(2).doc("fewer inliers: no fix");
+  s.add("min_distinct_map_features", p.min_distinct_map_features).min(2).doc("many-to-one guard");
+  s.add("fix_confidence", p.fix_confidence).max(1.0).doc("c_T above which a fix is made");
+  s.add("yaw_confidence", p.yaw_confidence).max(1.0).doc("c_T above which paper mode corrects yaw");
+  s.add("max_yaw_correction_rad", p.max_yaw_correction_rad).unit("rad").above(0.0).doc("larger: refused");
+  s.add("refined_inlier_threshold_m", p.refined_inlier_threshold_m).unit("m").above(0.0).doc("rigid refit inliers");
+  s.add("refined_iterations", p.refined_iterations).min(0).doc("rigid refit passes");
+  s.add("refined_min_spread_m", p.refined_min_spread_m).unit("m").above(0.0).doc("spread needed to apply yaw");
+  s.add("min_sigma_xy_m", p.min_sigma_xy_m).unit("m").above(0.0).doc("floor of the fix's sigma x, y");
+  s.add("min_sigma_yaw_rad", p.min_sigma_yaw_rad).unit("rad").above(0.0).doc("floor of the fix's sigma yaw");
+  s.add("paper_sigma_yaw_rad", p.paper_sigma_yaw_rad).unit("rad").above(0.0).doc("paper mode's yaw sigma");
+  s.add("lost_after_failures", p.lost_after_failures).min(1).doc("failed frames in a row before lost");
+  s.add("relocalization", p.relocalization).doc("search the whole map while lost");
+  s.add("reloc_ratio", p.reloc_ratio).above(0.0).max(1.0).doc("ratio test of the whole-map search");
+  s.add("reloc_checks", p.reloc_checks).min(1).doc("FLANN leaves / LSH probes per query");
+  s.add("reloc_iterations", p.reloc_iterations).min(1).doc("rigid two-point hypotheses");
+  s.add("reloc_inlier_threshold_m", p.reloc_inlier_threshold_m).unit("m").above(0.0).doc("rigid inlier distance");
+  s.add("reloc_min_inliers", p.reloc_min_inliers).min(3).doc("inliers a relocalized fix needs");
+  s.add("reloc_index_min_age_s", p.reloc_index_min_age_s).unit("s").min(0.0).doc("index rebuild period");
+}
+
 void LocalizerParams::validate() const
 {
-  std::ostringstream err;
-  auto positive = [&](const char* name, double v)
+  LocalizerParams copy = *this;
+  std::string mode_name = toString(copy.mode);
+  ardrone_common::ParamSchema schema("localizer parameters");
+  declareParams(schema, copy, mode_name);
+  schema.check();
+  if (window_max_margin_m < window_min_margin_m)
   {
-    if (err.str().empty() && !positiveFinite(v))
-    {
-      err << name << " must be positive (got " << v << ")";
-    }
-  };
-  auto atLeast = [&](const char* name, int v, int lo)
-  {
-    if (err.str().empty() && v < lo)
-    {
-      err << name << " must be >= " << lo << " (got " << v << ")";
-    }
-  };
-  atLeast("min_frame_features", min_frame_features, 1);
-  positive("window_k_sigma", window_k_sigma);
-  positive("window_min_margin_m", window_min_margin_m);
-  positive("window_max_margin_m", window_max_margin_m);
-  if (err.str().empty() && window_max_margin_m < window_min_margin_m)
-  {
-    err << "window_max_margin_m (" << window_max_margin_m << ") is below window_min_margin_m (" << window_min_margin_m
-        << ")";
-  }
-  if (err.str().empty() && !(refined_ratio >= 0.0 && refined_ratio <= 1.0))
-  {
-    err << "refined_ratio must be in [0, 1] (got " << refined_ratio << ")";
-  }
-  atLeast("ransac_iterations", ransac_iterations, 1);
-  atLeast("ransac_sample_size", ransac_sample_size, 1);
-  positive("theta_d_m", theta_d_m);
-  positive("inlier_threshold_m", inlier_threshold_m);
-  atLeast("min_matches", min_matches, 2);
-  atLeast("min_inliers", min_inliers, 2);
-  atLeast("min_distinct_map_features", min_distinct_map_features, 2);
-  if (err.str().empty() && !(fix_confidence <= 1.0 && std::isfinite(fix_confidence)))
-  {
-    err << "fix_confidence must be at most 1 (got " << fix_confidence << ")";
-  }
-  if (err.str().empty() && !(yaw_confidence <= 1.0 && std::isfinite(yaw_confidence)))
-  {
-    err << "yaw_confidence must be at most 1 (got " << yaw_confidence << ")";
-  }
-  positive("max_yaw_correction_rad", max_yaw_correction_rad);
-  positive("refined_inlier_threshold_m", refined_inlier_threshold_m);
-  atLeast("refined_iterations", refined_iterations, 0);
-  positive("refined_min_spread_m", refined_min_spread_m);
-  positive("min_sigma_xy_m", min_sigma_xy_m);
-  positive("min_sigma_yaw_rad", min_sigma_yaw_rad);
-  positive("paper_sigma_yaw_rad", paper_sigma_yaw_rad);
-  atLeast("lost_after_failures", lost_after_failures, 1);
-  if (err.str().empty() && !(reloc_ratio > 0.0 && reloc_ratio <= 1.0))
-  {
-    err << "reloc_ratio must be in (0, 1] (got " << reloc_ratio << ")";
-  }
-  atLeast("reloc_checks", reloc_checks, 1);
-  atLeast("reloc_iterations", reloc_iterations, 1);
-  positive("reloc_inlier_threshold_m", reloc_inlier_threshold_m);
-  atLeast("reloc_min_inliers", reloc_min_inliers, 3);
-  if (err.str().empty() && !(reloc_index_min_age_s >= 0.0 && std::isfinite(reloc_index_min_age_s)))
-  {
-    err << "reloc_index_min_age_s must be >= 0 (got " << reloc_index_min_age_s << ")";
-  }
-  if (!err.str().empty())
-  {
-    throw std::invalid_argument("LocalizerParams: " + err.str());
+    std::ostringstream err;
+    err << "localizer parameters: window_max_margin_m (" << window_max_margin_m << ") is below window_min_margin_m ("
+        << window_min_margin_m << ")";
+    throw ardrone_common::ParamError::withMessage(err.str(), "window_max_margin_m", "below window_min_margin_m");
   }
 }
 

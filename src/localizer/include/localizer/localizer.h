@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "ardrone_common/param_schema.h"
 #include "localizer/descriptor_matching.h"
 #include "localizer/feature_map.h"
 #include "localizer/kabsch.h"
@@ -102,9 +103,14 @@ struct LocalizerParams
   // Rebuild the whole-map index at most this often while the map keeps changing (s of frame time).
   double reloc_index_min_age_s = 2.0;
 
-  // Throws std::invalid_argument naming the first bad value.
+  // Throws std::invalid_argument (ardrone_common::ParamError) naming the first bad value: the
+  // ranges of declareParams(), then window_max_margin_m >= window_min_margin_m.
   void validate() const;
 };
+
+// Declares the core's keys of config/localizer.yaml (types, units, ranges, meaning) bound to the
+// fields of p; the mode is bound as its name to *mode ("paper" or "refined").
+void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::string& mode);
 
 // A bottom-camera frame: keypoint centres in raw (distorted) pixels and their descriptors, one
 // row per keypoint (CV_32F for kFloat32, CV_8U for kBinary).

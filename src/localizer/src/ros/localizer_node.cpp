@@ -32,13 +32,7 @@ LocalizerNode::LocalizerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       updater_(nh, private_nh),
       T_base_camera_(visual_map::defaultBottomCameraMount())
 {
-  std::vector<std::string> unknown;
-  config_ = readConfig(private_nh_, &unknown);
-  for (const std::string& key : unknown)
-  {
-    ROS_WARN_NAMED("localizer.params", "unknown parameter ~%s is ignored (see config/localizer.yaml for the keys)",
-                   key.c_str());
-  }
+  config_ = readConfig(private_nh_, nullptr);  // warns on unknown keys
   localizer_ = std::make_unique<Localizer>(config_.core);
 
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("localizer/pose", 10);
