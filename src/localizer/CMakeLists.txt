@@ -80,7 +80,7 @@ target_compile_options(${PROJECT_NAME}_synthetic PRIVATE ${LOCALIZER_WARNINGS})
 
 add_executable(bench_${PROJECT_NAME} bench/bench_localizer.cpp)
 target_include_directories(bench_${PROJECT_NAME} PRIVATE test/common)
-target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core)
+target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${ardrone_common_CORE_LIBRARIES})
 target_compile_options(bench_${PROJECT_NAME} PRIVATE ${LOCALIZER_WARNINGS})
 
 add_executable(bench_${PROJECT_NAME}_ransac bench/bench_localizer_ransac.cpp)

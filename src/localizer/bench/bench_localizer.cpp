@@ -19,6 +19,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "ardrone_common/bench_report.h"
 #include "localizer/localizer.h"
 #include "synthetic_floor.h"
 
@@ -55,13 +56,16 @@ struct Stat
 // name -> stat in ms
 using Stats = std::map<std::string, Stat>;
 
-std::ostringstream json_body;
-bool json_first = true;
+ardrone_common::BenchReport bench_report("localizer",
+                                         "localizer core per frame on rendered frames with real SIFT (500 max), "
+                                         "one OpenCV thread: stage latencies (median, p99), fixes and error against "
+                                         "the rendering pose, map-size scaling, relocalization over 20 m x 20 m");
 
 void jsonFigure(const std::string& key, double value)
 {
-  json_body << (json_first ? "" : ",\n") << "  \"" << key << "\": " << value;
-  json_first = false;
+  const bool ms = key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0;
+  const bool mm = key.size() > 3 && key.compare(key.size() - 3, 3, "_mm") == 0;
+  bench_report.add(key, value, ms ? "ms" : (mm ? "mm" : ""));
 }
 
 void report(const std::string& prefix, const Stats& stats, const std::vector<std::string>& order)
@@ -117,6 +121,8 @@ void perFrameLatency(const synthetic::Floor& floor, int w, int h, int frames)
     Stats stats;
     int fixes = 0;
     double sq_err = 0.0;
+    double nees = 0.0;
+    int within_3_sigma = 0;
     double features = 0.0;
     double matches = 0.0;
     for (int i = 0; i < frames; ++i)
@@ -155,7 +161,12 @@ void perFrameLatency(const synthetic::Floor& floor, int w, int h, int frames)
       if (r.fix())
       {
         ++fixes;
-        sq_err += std::pow(r.corrected.x_m - t.p_m.x(), 2) + std::pow(r.corrected.y_m - t.p_m.y(), 2);
+        const Eigen::Vector2d err(r.corrected.x_m - t.p_m.x(), r.corrected.y_m - t.p_m.y());
+        sq_err += err.squaredNorm();
+        // Consistency of the published covariance: err' C^-1 err (2 degrees of freedom).
+        const double q = err.dot(r.covariance.topLeftCorner<2, 2>().inverse() * err);
+        nees += q;
+        within_3_sigma += q < 11.83 ? 1 : 0;  // chi-square(2) 99.73 %
       }
     }
     const std::string prefix = res + "." + localizer::toString(mode);
@@ -165,6 +176,11 @@ void perFrameLatency(const synthetic::Floor& floor, int w, int h, int frames)
     const double rms_mm = fixes > 0 ? 1e3 * std::sqrt(sq_err / fixes) : 0.0;
     std::printf("  features %.0f, matches %.0f per frame; fixes %d / %d, horizontal RMS error %.2f mm\n",
                 features / frames, matches / frames, fixes, frames, rms_mm);
+    const double mean_nees = fixes > 0 ? nees / fixes : 0.0;
+    std::printf("  covariance: mean NEES %.2f (2 = consistent, below = conservative), %d / %d within 3 sigma\n",
+                mean_nees, within_3_sigma, fixes);
+    jsonFigure(prefix + ".mean_nees_xy", mean_nees);
+    jsonFigure(prefix + ".within_3_sigma_fraction", fixes > 0 ? static_cast<double>(within_3_sigma) / fixes : 0.0);
     jsonFigure(prefix + ".fix_fraction", static_cast<double>(fixes) / frames);
     jsonFigure(prefix + ".rms_error_mm", rms_mm);
   }
@@ -281,24 +297,13 @@ void relocalization(const synthetic::Floor& floor, const FeatureMap& map, int fr
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  int frames = 100;
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args("localizer core latency per stage, resolution and mode; relocalization");
+  args.option("frames", "100", "frames per resolution and mode");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--frames N]\n", argv[0]);
-      return 2;
-    }
+    return 2;
   }
+  const int frames = std::max(1, static_cast<int>(args.getDouble("frames")));
   cv::setNumThreads(1);
 
   const synthetic::Floor small =
@@ -319,18 +324,8 @@ int main(int argc, char** argv)
   againstMapSize(large, large_map);
   relocalization(large, large_map, std::max(10, frames / 2));
 
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  const std::string path = out_dir + "/localizer.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_localizer: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"localizer core per frame on rendered frames with real SIFT (500 max), one thread; "
-          "stage latencies in ms (median, p99), relocalization over a 20 m x 20 m map\",\n";
-  json << json_body.str() << "\n}\n";
-  std::printf("\nwrote %s\n", path.c_str());
-  return 0;
+  bench_report.note("threads", "cv::setNumThreads(1)");
+  bench_report.note("frames", std::to_string(frames));
+  std::printf("\n");
+  return ardrone_common::finishBench(bench_report, args);
 }
