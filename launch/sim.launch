@@ -26,6 +26,7 @@
   <arg name="ekf" default="true" doc="run the EKF (launch/include/ekf.launch); pose_source:=ekf needs it"/>
   <arg name="localization" default="true"
        doc="false: the EKF ignores /localizer/pose and dead-reckons only (the paper's Figure 13 dashed lines)"/>
+  <arg name="localizer_mode" default="paper" doc="the localizer's mode: paper or refined (config/localizer.yaml)"/>
   <arg name="record" default="true" doc="record RESULTS/run.bag"/>
   <arg name="images" default="true" doc="record the raw bottom image too"/>
   <arg name="compression" default="lz4" doc="bag compression: none, lz4 or bz2"/>
@@ -69,13 +70,18 @@
     <arg name="localization" value="$(arg localization)"/>
   </include>
 
-  <!-- Mapping (visual_map): the feature extractor and the mapper, saving RESULTS/map/ at the end.
-       The localizer goes here as it arrives; the recorder already lists /localizer/pose and
-       /localizer/result. -->
+  <!-- Mapping (visual_map): the feature extractor and the mapper, saving RESULTS/map/ at the end. -->
   <include if="$(arg mapping)" file="$(dirname)/include/visual_map.launch">
     <arg name="save_dir" value="$(arg results)/map"/>
     <arg name="map_dir" value="$(arg map_dir)"/>
     <arg name="mapping_rounds" value="$(arg mapping_rounds)"/>
+  </include>
+
+  <!-- Localization (localizer): frames against the feature map around the EKF's pose; its fixes
+       close the loop into the EKF (localization:=false: not run, the EKF dead-reckons). It needs
+       the feature extractor (mapping:=true). -->
+  <include if="$(eval arg('localization') and arg('mapping'))" file="$(dirname)/include/localizer.launch">
+    <arg name="mode" value="$(arg localizer_mode)"/>
   </include>
 
   <include file="$(dirname)/include/autopilot.launch">

@@ -32,6 +32,7 @@
   <depend>tf2_ros</depend>
   <depend>visual_map</depend>
   <depend>visualization_msgs</depend>
+  <exec_depend>rosbag</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

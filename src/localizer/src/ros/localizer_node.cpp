@@ -42,6 +42,7 @@ LocalizerNode::LocalizerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
 
   camera_info_sub_ = nh_.subscribe("ardrone/bottom/camera_info", 2, &LocalizerNode::cameraInfoCallback, this);
   cells_sub_ = nh_.subscribe("visual_map/feature_cells", 100, &LocalizerNode::cellsCallback, this);
+  snapshot_sub_ = nh_.subscribe("visual_map/feature_cells_snapshot", 1, &LocalizerNode::cellsCallback, this);
   odometry_sub_ = nh_.subscribe(config_.node.odometry_topic, 50, &LocalizerNode::odometryCallback, this,
                                 ros::TransportHints().tcpNoDelay());
   features_sub_ = nh_.subscribe("visual_map/frame_features", 5, &LocalizerNode::featuresCallback, this,

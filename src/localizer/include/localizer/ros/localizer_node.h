@@ -26,7 +26,8 @@ namespace localizer
 {
 // The localizer's ROS face, shared by the node and the nodelet. Subscribes
 // /visual_map/frame_features (ardrone_msgs/FrameFeatures), the bottom camera_info,
-// /visual_map/feature_cells (incremental cells or a full snapshot, merged alike), the EKF's tf
+// /visual_map/feature_cells (incremental) and the latched /visual_map/feature_cells_snapshot
+// (the whole map; merged the same way), the EKF's tf
 // map -> base_link at each frame's stamp and its odometry covariance; publishes /localizer/pose
 // (PoseWithCovarianceStamped at the frame's stamp), /localizer/result, /localizer/matches and
 // /localizer/debug_image, and /diagnostics (lost/found, counts, latency).
@@ -60,6 +61,7 @@ private:
   ros::Subscriber features_sub_;
   ros::Subscriber camera_info_sub_;
   ros::Subscriber cells_sub_;
+  ros::Subscriber snapshot_sub_;
   ros::Subscriber odometry_sub_;
   image_transport::Subscriber image_sub_;
   ros::Publisher pose_pub_;
