@@ -11,8 +11,9 @@
 # paper: section 3.4 as written (nearest-neighbour matching, T of the best 3-pair sample, fix when c_T >
 #   fix_confidence, Kabsch yaw on the inliers when c_T > yaw_confidence, covariance from eq. 15-16).
 # refined: ratio test / cross-check, the same RANSAC, then a least-squares rigid refit (x, y, yaw) on all
-#   inliers and a covariance from their residuals. Default: paper.
-mode: paper
+#   inliers and a covariance from their residuals. Default: refined (more accurate than paper on the
+#   benchmark frames and on the simulator runs, see src/localizer/README.md).
+mode: refined
 
 # ---- Frame -------------------------------------------------------------------------------------------
 # Fewer keypoints on the floor than this: no attempt, status "few features". Default: 8.

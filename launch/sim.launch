@@ -26,7 +26,7 @@
   <arg name="ekf" default="true" doc="run the EKF (launch/include/ekf.launch); pose_source:=ekf needs it"/>
   <arg name="localization" default="true"
        doc="false: the EKF ignores /localizer/pose and dead-reckons only (the paper's Figure 13 dashed lines)"/>
-  <arg name="localizer_mode" default="paper" doc="the localizer's mode: paper or refined (config/localizer.yaml)"/>
+  <arg name="localizer_mode" default="refined" doc="the localizer's mode: refined or paper (config/localizer.yaml)"/>
   <arg name="record" default="true" doc="record RESULTS/run.bag"/>
   <arg name="images" default="true" doc="record the raw bottom image too"/>
   <arg name="compression" default="lz4" doc="bag compression: none, lz4 or bz2"/>

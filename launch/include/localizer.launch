@@ -5,7 +5,7 @@
      Parameters: config/localizer.yaml (every key documented there). -->
 <launch>
   <!-- paper or refined (config/localizer.yaml). -->
-  <arg name="mode" default="paper"/>
+  <arg name="mode" default="refined"/>
   <arg name="config" default="$(dirname)/../../config/localizer.yaml"/>
   <arg name="output" default="screen"/>
 

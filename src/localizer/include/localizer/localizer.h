@@ -45,7 +45,7 @@ constexpr double kUnmeasuredVariance = 1.0e6;
 
 struct LocalizerParams
 {
-  Mode mode = Mode::kPaper;
+  Mode mode = Mode::kRefined;  // the default since it beat paper (README, Figures)
 
   int min_frame_features = 8;  // fewer features cast to the floor: no attempt
 

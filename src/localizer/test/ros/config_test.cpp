@@ -20,6 +20,7 @@ TEST(Config, ShippedYamlIsTheDefaults)
   EXPECT_TRUE(unknown.empty()) << unknown.front();
   const LocalizerParams d;
   EXPECT_EQ(c.core.mode, d.mode);
+  EXPECT_EQ(c.core.mode, Mode::kRefined);
   EXPECT_EQ(c.core.ransac_iterations, d.ransac_iterations);
   EXPECT_EQ(c.core.theta_d_m, d.theta_d_m);
   EXPECT_EQ(c.core.fix_confidence, d.fix_confidence);
