@@ -130,4 +130,13 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_LIBRARIES})
   target_compile_options(test_${PROJECT_NAME}_node_contract PRIVATE ${LOCALIZER_WARNINGS})
   add_dependencies(test_${PROJECT_NAME}_node_contract ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+
+  # The closed loop on the simulator (two rounds, ~2 min): needs the simulator, the autopilot, the
+  # EKF and visual_map's nodes in the same workspace build (test_depend).
+  if(TARGET ardrone_sim_node AND TARGET autopilot_node AND TARGET ardrone_ekf_node AND TARGET feature_extractor)
+    add_rostest(test/ros/sim_closed_loop.test
+      DEPENDENCIES ${PROJECT_NAME}_node ardrone_sim_node autopilot_node ardrone_ekf_node feature_extractor)
+  else()
+    message(STATUS "${PROJECT_NAME}: simulator, autopilot, EKF or visual_map nodes not in this build: closed-loop test skipped")
+  endif()
 endif()
