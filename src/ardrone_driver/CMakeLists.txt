@@ -145,3 +145,32 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(driver_rostest ${PROJECT_NAME}_node)
   add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
 endif()
+
+# AR.Drone 1.0 video: the UVLC codec (decoder and encoder) and the UDP 5555 video link. ROS-free,
+# on top of the protocol core (PaVE headers, sockets), with the same no-ROS-include check.
+set(ARDRONE_VIDEO_CORE_FILES
+  src/uvlc_codec.cpp
+  include/${PROJECT_NAME}/uvlc_codec.h
+)
+foreach(f ${ARDRONE_VIDEO_CORE_FILES})
+  file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
+  if(ros_includes)
+    message(FATAL_ERROR "${f} is part of the ROS-free video core but includes: ${ros_includes}")
+  endif()
+endforeach()
+add_library(ardrone_video_core src/uvlc_codec.cpp)
+target_include_directories(ardrone_video_core PUBLIC include)
+target_link_libraries(ardrone_video_core PUBLIC ${PROJECT_NAME}_core)
+target_compile_options(ardrone_video_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+install(TARGETS ardrone_video_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
+  target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)
+  target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+endif()
