@@ -168,6 +168,13 @@ install(TARGETS ardrone_video_core
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 
+# Benchmark (scripts/bench runs it as bench_uvlc --out DIR).
+add_executable(bench_uvlc bench/bench_uvlc.cpp)
+target_link_libraries(bench_uvlc ardrone_video_core)
+target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
   target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)

@@ -77,8 +77,9 @@ inline uint8_t clamp8(float v)
   return static_cast<uint8_t>(std::min(255, std::max(0, i)));
 }
 
-// Inverse 2-D DCT of coef (row-major, only rows in row_mask non-zero) into an 8x8 block of dst.
-void inverseDct(const float* coef, unsigned row_mask, uint8_t* dst, size_t stride)
+// Inverse 2-D DCT of coef (row-major; only rows in row_mask and columns below col_end non-zero)
+// into an 8x8 block of dst.
+void inverseDct(const float* coef, unsigned row_mask, int col_end, uint8_t* dst, size_t stride)
 {
   const DctBasis& b = basis();
   float tmp[8][8];
@@ -89,14 +90,17 @@ void inverseDct(const float* coef, unsigned row_mask, uint8_t* dst, size_t strid
     if ((row_mask >> v) & 1u)
     {
       const float* f = coef + 8 * v;
+      float* t = tmp[n];
       for (int x = 0; x < 8; ++x)
       {
-        float s = 0.0f;
-        for (int u = 0; u < 8; ++u)
+        t[x] = f[0] * b.m[0][x];
+      }
+      for (int u = 1; u < col_end; ++u)
+      {
+        for (int x = 0; x < 8; ++x)
         {
-          s += f[u] * b.m[u][x];
+          t[x] += f[u] * b.m[u][x];
         }
-        tmp[n][x] = s;
       }
       rows[n++] = v;
     }
@@ -639,6 +643,7 @@ bool UvlcDecoder::decodeGob(BitReader& bits, int gob, int quant)
       std::memset(coef, 0, sizeof(coef));
       coef[0] = dc * step[0];
       unsigned row_mask = 1u;
+      int col_end = 1;
       int pos = 0;
       while (true)
       {
@@ -706,8 +711,9 @@ bool UvlcDecoder::decodeGob(BitReader& bits, int gob, int quant)
         const int idx = kZigZag[pos];
         coef[idx] = level * step[idx];
         row_mask |= 1u << (idx >> 3);
+        col_end = std::max(col_end, (idx & 7) + 1);
       }
-      inverseDct(coef, row_mask, planes[b], strides[b]);
+      inverseDct(coef, row_mask, col_end, planes[b], strides[b]);
     }
     if (bits.overrun())
     {
@@ -722,9 +728,9 @@ bool UvlcDecoder::decodeGob(BitReader& bits, int gob, int quant)
 
 void UvlcEncoder::Params::validate() const
 {
-  if (quant < 1 || quant > 30)
+  if (quant < 1 || quant > 31)
   {
-    throw std::invalid_argument("UvlcEncoder: quant = " + std::to_string(quant) + " (must be in [1, 30])");
+    throw std::invalid_argument("UvlcEncoder: quant = " + std::to_string(quant) + " (must be in [1, 31])");
   }
 }
 
@@ -909,7 +915,9 @@ bool rgbFromYuv(const YuvPicture& picture, int x0, int y0, int w, int h, std::ve
     return false;
   }
   rgb.resize(static_cast<size_t>(w) * h * 3);
-  // JFIF: R = Y + 1.402 (Cr - 128); G = Y - .344136 (Cb - 128) - .714136 (Cr - 128); B = Y + 1.772 (Cb - 128).
+  // JFIF: R = Y + 1.402 (Cr - 128); G = Y - .344136 (Cb - 128) - .714136 (Cr - 128); B = Y + 1.772 (Cb - 128)
+  // (16.16 fixed point, chroma terms shared by the two pixels of a chroma sample).
+  auto sat = [](int v) { return static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); };
   for (int y = 0; y < h; ++y)
   {
     const int sy = y0 + y;
@@ -917,18 +925,23 @@ bool rgbFromYuv(const YuvPicture& picture, int x0, int y0, int w, int h, std::ve
     const uint8_t* pcb = picture.cb.data() + static_cast<size_t>(sy / 2) * cw;
     const uint8_t* pcr = picture.cr.data() + static_cast<size_t>(sy / 2) * cw;
     uint8_t* d = rgb.data() + static_cast<size_t>(y) * w * 3;
-    for (int x = 0; x < w; ++x, d += 3)
+    int sx = x0;
+    const int end = x0 + w;
+    while (sx < end)
     {
-      const int sx = x0 + x;
-      const int yy = py[sx] << 16;
-      const int u = pcb[sx / 2] - 128;
-      const int v = pcr[sx / 2] - 128;
-      const int r = (yy + 91881 * v + 32768) >> 16;
-      const int g = (yy - 22554 * u - 46802 * v + 32768) >> 16;
-      const int b = (yy + 116130 * u + 32768) >> 16;
-      d[0] = static_cast<uint8_t>(std::min(255, std::max(0, r)));
-      d[1] = static_cast<uint8_t>(std::min(255, std::max(0, g)));
-      d[2] = static_cast<uint8_t>(std::min(255, std::max(0, b)));
+      const int u = pcb[sx >> 1] - 128;
+      const int v = pcr[sx >> 1] - 128;
+      const int dr = 91881 * v + 32768;
+      const int dg = -22554 * u - 46802 * v + 32768;
+      const int db = 116130 * u + 32768;
+      const int n = ((sx & 1) == 0 && sx + 1 < end) ? 2 : 1;
+      for (int k = 0; k < n; ++k, ++sx, d += 3)
+      {
+        const int yy = py[sx] << 16;
+        d[0] = sat((yy + dr) >> 16);
+        d[1] = sat((yy + dg) >> 16);
+        d[2] = sat((yy + db) >> 16);
+      }
     }
   }
   return true;

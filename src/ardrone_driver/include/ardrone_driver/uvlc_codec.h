@@ -136,7 +136,9 @@ class UvlcEncoder
 public:
   struct Params
   {
-    int quant = 6;  // 1 (finest) .. 30; the SDK's default on the host is 6
+    // 1 (finest) .. 31; 31 is the legacy table mode (steps of quantizer 2) that the 1.0 firmware
+    // uses when its bitrate control is off; with it on, the firmware moves between 2 and 30.
+    int quant = 31;
     void validate() const;
   };
 

@@ -437,7 +437,7 @@ TEST(Uvlc, EverySizeTheHeaderAllowsRoundTrips)
   std::vector<uint8_t> rgb(174 * 144 * 3);
   EXPECT_THROW(enc.encodeRgb(rgb.data(), 174, 144, 174 * 3, 0), std::invalid_argument);
   EXPECT_THROW(UvlcEncoder(UvlcEncoder::Params{0}), std::invalid_argument);
-  EXPECT_THROW(UvlcEncoder(UvlcEncoder::Params{31}), std::invalid_argument);
+  EXPECT_THROW(UvlcEncoder(UvlcEncoder::Params{32}), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -486,6 +486,7 @@ TEST(Uvlc, RealPhotographsRoundTripAboveThePsnrFloors)
   ASSERT_EQ(height, 360u);
   // PSNR floors (RGB, dB) per quantizer; measured: 42.6-44.8 dB at 1, 32.4-33.5 dB at 30.
   const std::pair<int, double> floors[] = {{1, 40.0}, {4, 36.0}, {8, 34.0}, {16, 32.0}, {30, 30.0}};
+  // Quantizer 31 (the firmware's default) quantises with the steps of 2.
   for (const std::vector<uint8_t>& photo : photos)
   {
     // The 320x240 stream picture (centre of the frame) and a 176x144 bottom-camera-sized crop.
@@ -518,6 +519,25 @@ TEST(Uvlc, RealPhotographsRoundTripAboveThePsnrFloors)
       }
     }
   }
+}
+
+TEST(Uvlc, Quantizer31IsTheLegacyTableModeOfQuantizer2)
+{
+  uint32_t width = 0;
+  uint32_t height = 0;
+  const std::vector<std::vector<uint8_t>> photos = realPictures(width, height);
+  ASSERT_FALSE(photos.empty());
+  const std::vector<uint8_t> qcif = crop(photos[0], width, 40, 100, 176, 144);
+  UvlcEncoder e2(UvlcEncoder::Params{2});
+  UvlcEncoder e31(UvlcEncoder::Params{31});
+  UvlcDecoder d;
+  const YuvPicture p2 = decodeOne(e2.encodeRgb(qcif.data(), 176, 144, 176 * 3, 5), d);
+  const YuvPicture p31 = decodeOne(e31.encodeRgb(qcif.data(), 176, 144, 176 * 3, 5), d);
+  EXPECT_EQ(p2.header.quant, 2);
+  EXPECT_EQ(p31.header.quant, 31);
+  EXPECT_EQ(p2.y, p31.y);
+  EXPECT_EQ(p2.cb, p31.cb);
+  EXPECT_EQ(p2.cr, p31.cr);
 }
 
 TEST(Uvlc, BottomCropOfTheStreamBufferIsItsTopLeftCorner)

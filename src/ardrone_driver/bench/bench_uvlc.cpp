@@ -1,0 +1,176 @@
+// bench_uvlc --out DIR [--data DIR]: AR.Drone 1.0 UVLC codec throughput on one core. The input is
+// a real photograph: the first H.264 IDR picture of test/data/pave.bin (decoded once with
+// libavcodec), cropped to 320x240 (the 1.0 stream picture) and 176x144 (its bottom camera).
+// Decode = UvlcDecoder::decode (bitstream to planar YCbCr) alone and followed by the rgb8
+// conversion the node publishes; encode = UvlcEncoder::encodeRgb. Quantizers 31 (the 1.0
+// firmware's default: table mode, steps of 2), 6 (the SDK's host default) and 1 (finest). Prints a table, writes
+// DIR/uvlc.json. The goal: decode >= 1000 fps at 320x240, so decoding is never the bottleneck of a 15 fps stream.
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ardrone_driver/pave.h"
+#include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_driver/video_decoder.h"
+
+namespace ardrone_driver
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+constexpr double kMinSeconds = 1.0;
+
+std::vector<uint8_t> firstIdrRgb(const std::string& path, uint32_t& width, uint32_t& height)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    std::fprintf(stderr, "bench_uvlc: cannot read %s (use --data DIR)\n", path.c_str());
+    std::exit(1);
+  }
+  const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  PaveParser parser;
+  parser.feed(d.data(), d.size());
+  VideoDecoder decoder;
+  PaveFrame f;
+  while (parser.next(f))
+  {
+    DecodedImage img;
+    if (decoder.decode(f, img) == VideoDecodeStatus::kImage)
+    {
+      width = img.width;
+      height = img.height;
+      return img.rgb;
+    }
+  }
+  std::fprintf(stderr, "bench_uvlc: no picture decoded from %s\n", path.c_str());
+  std::exit(1);
+}
+
+std::vector<uint8_t> crop(const std::vector<uint8_t>& rgb, uint32_t width, int x0, int y0, int w, int h)
+{
+  std::vector<uint8_t> out;
+  for (int y = y0; y < y0 + h; ++y)
+  {
+    const auto row = rgb.begin() + (static_cast<size_t>(y) * width + x0) * 3;
+    out.insert(out.end(), row, row + w * 3);
+  }
+  return out;
+}
+
+// Runs body() until kMinSeconds have passed; returns calls per second.
+template <typename F>
+double rate(F body)
+{
+  int n = 0;
+  const Clock::time_point t0 = Clock::now();
+  double elapsed = 0.0;
+  do
+  {
+    for (int k = 0; k < 20; ++k)
+    {
+      body();
+    }
+    n += 20;
+    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  } while (elapsed < kMinSeconds);
+  return n / elapsed;
+}
+
+void benchSize(const std::vector<uint8_t>& rgb, int w, int h, int quant,
+               std::vector<std::pair<std::string, double>>& figures)
+{
+  const std::string tag = std::to_string(w) + "x" + std::to_string(h) + "_q" + std::to_string(quant);
+  UvlcEncoder enc(UvlcEncoder::Params{quant});
+  const std::vector<uint8_t> bytes = enc.encodeRgb(rgb.data(), w, h, static_cast<size_t>(w) * 3, 1);
+  UvlcDecoder dec;
+  YuvPicture pic;
+  std::vector<uint8_t> out;
+  if (dec.decode(bytes.data(), bytes.size(), pic) != UvlcStatus::kPicture || !rgbFromYuv(pic, 0, 0, w, h, out))
+  {
+    std::fprintf(stderr, "bench_uvlc: %s does not decode: %s\n", tag.c_str(), dec.lastErrorDetail().c_str());
+    std::exit(1);
+  }
+  figures.emplace_back("picture_" + tag + "_bytes", static_cast<double>(bytes.size()));
+  figures.emplace_back("psnr_" + tag + "_db", psnr8(rgb.data(), out.data(), out.size()));
+  figures.emplace_back("decode_" + tag + "_fps", rate([&] { dec.decode(bytes.data(), bytes.size(), pic); }));
+  figures.emplace_back("decode_rgb_" + tag + "_fps", rate(
+                                                         [&]
+                                                         {
+                                                           dec.decode(bytes.data(), bytes.size(), pic);
+                                                           rgbFromYuv(pic, 0, 0, w, h, out);
+                                                         }));
+  std::vector<uint8_t> encoded;
+  figures.emplace_back("encode_" + tag + "_fps",
+                       rate([&] { encoded = enc.encodeRgb(rgb.data(), w, h, static_cast<size_t>(w) * 3, 1); }));
+  if (dec.totalErrors() != 0 || encoded != bytes)
+  {
+    std::fprintf(stderr, "bench_uvlc: %s: errors while timing\n", tag.c_str());
+    std::exit(1);
+  }
+}
+}  // namespace
+}  // namespace ardrone_driver
+
+int main(int argc, char** argv)
+{
+  std::string out_dir = ".";
+  std::string data_dir = ARDRONE_DRIVER_TEST_DATA;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    if (std::strcmp(argv[i], "--out") == 0)
+    {
+      out_dir = argv[i + 1];
+    }
+    else if (std::strcmp(argv[i], "--data") == 0)
+    {
+      data_dir = argv[i + 1];
+    }
+  }
+  uint32_t width = 0;
+  uint32_t height = 0;
+  const std::vector<uint8_t> photo = ardrone_driver::firstIdrRgb(data_dir + "/pave.bin", width, height);
+  if (width < 320 || height < 240)
+  {
+    std::fprintf(stderr, "bench_uvlc: capture picture %ux%u is smaller than 320x240\n", width, height);
+    return 1;
+  }
+  const std::vector<uint8_t> qvga = ardrone_driver::crop(photo, width, (width - 320) / 2, (height - 240) / 2, 320, 240);
+  const std::vector<uint8_t> qcif = ardrone_driver::crop(photo, width, 40, 100, 176, 144);
+  std::vector<std::pair<std::string, double>> figures;
+  for (int quant : {31, 6, 1})
+  {
+    ardrone_driver::benchSize(qvga, 320, 240, quant, figures);
+    ardrone_driver::benchSize(qcif, 176, 144, quant, figures);
+  }
+
+  std::printf("%-45s %14s\n", "bench_uvlc", "value");
+  for (const auto& f : figures)
+  {
+    std::printf("%-45s %14.2f\n", f.first.c_str(), f.second);
+  }
+  const std::string path = out_dir + "/uvlc.json";
+  std::ofstream json(path);
+  if (!json)
+  {
+    std::fprintf(stderr, "bench_uvlc: cannot write %s\n", path.c_str());
+    return 1;
+  }
+  json << "{\n  \"description\": \"ardrone_driver UVLC codec (Release, one core): decode (bitstream to YCbCr 4:2:0), "
+          "decode + rgb8, and encode rates on a real photograph (first IDR of pave.bin, cropped to 320x240 and "
+          "176x144), quantizers 31 (firmware default), 6 and 1; goal decode_320x240_q31_fps >= 1000\",\n";
+  json << "  \"units\": \"*_fps pictures per second, *_bytes bytes, *_db dB (RGB PSNR against the source)\"";
+  for (const auto& f : figures)
+  {
+    json << ",\n  \"" << f.first << "\": " << f.second;
+  }
+  json << "\n}\n";
+  std::printf("bench_uvlc: wrote %s\n", path.c_str());
+  return 0;
+}
