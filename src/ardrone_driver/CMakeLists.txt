@@ -148,9 +148,16 @@ endif()
 
 # AR.Drone 1.0 video: the UVLC codec (decoder and encoder) and the UDP 5555 video link. ROS-free,
 # on top of the protocol core (PaVE headers, sockets), with the same no-ROS-include check.
-set(ARDRONE_VIDEO_CORE_FILES
+set(ARDRONE_VIDEO_CORE_SOURCES
+  src/ardrone1_camera.cpp
   src/uvlc_codec.cpp
+  src/uvlc_video_link.cpp
+)
+set(ARDRONE_VIDEO_CORE_FILES
+  ${ARDRONE_VIDEO_CORE_SOURCES}
+  include/${PROJECT_NAME}/ardrone1_camera.h
   include/${PROJECT_NAME}/uvlc_codec.h
+  include/${PROJECT_NAME}/uvlc_video_link.h
 )
 foreach(f ${ARDRONE_VIDEO_CORE_FILES})
   file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
@@ -158,7 +165,7 @@ foreach(f ${ARDRONE_VIDEO_CORE_FILES})
     message(FATAL_ERROR "${f} is part of the ROS-free video core but includes: ${ros_includes}")
   endif()
 endforeach()
-add_library(ardrone_video_core src/uvlc_codec.cpp)
+add_library(ardrone_video_core ${ARDRONE_VIDEO_CORE_SOURCES})
 target_include_directories(ardrone_video_core PUBLIC include)
 target_link_libraries(ardrone_video_core PUBLIC ${PROJECT_NAME}_core)
 target_compile_options(ardrone_video_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
@@ -180,4 +187,20 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)
   target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
+  target_link_libraries(driver_uvlc_fuzz_corpus_test ardrone_video_core gtest_main)
+  target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
+
+  catkin_add_gtest(driver_ardrone1_camera_test test/unit/ardrone1_camera_test.cpp)
+  target_link_libraries(driver_ardrone1_camera_test ardrone_video_core gtest_main)
+  target_compile_options(driver_ardrone1_camera_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+
+  # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
+  catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
+  target_link_libraries(driver_uvlc_video_link_test ardrone_video_core gtest_main)
+  target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 endif()

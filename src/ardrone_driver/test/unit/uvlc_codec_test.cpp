@@ -358,6 +358,77 @@ TEST(Uvlc, HandBuiltPictureDecodesToHandComputedPixels)
   EXPECT_EQ(at(p.y, kW, 7, 64), 0);    // 75 - 122.06, clipped
 }
 
+TEST(Uvlc, TheDeveloperGuidesWorkedExampleBlockParses)
+{
+  // The Developer Guide's example (section 7.2.4): the list -26; -3; 0 0 0 0; 7; -5; EOB coded as
+  // its step-2 pieces, the DC as its low 10 bits (the printed "final stream" lacks the trailing
+  // EOB "01"). The SDK reads the DC unsigned (998), so only the parse is checked: the blocks after
+  // it must decode exactly.
+  HandStream s;
+  s.startCode(0);
+  s.bits(2, 2);  // VGA
+  s.bits(1, 3);  // 160x120: 10 macroblocks x 7 GOBs coded
+  s.bits(0, 3);
+  s.bits(1, 5);
+  s.bits(77, 32);
+  for (int mb = 0; mb < 10; ++mb)
+  {
+    s.bits("0");
+    s.bits(mb == 0 ? 0x81 : 0x80, 8);
+    if (mb == 0)
+    {
+      s.bits("1111100110");
+      s.bits("1"), s.bits("00111");         // run 0, level -3
+      s.bits("000100"), s.bits("0001110");  // run 4, level 7
+      s.bits("1"), s.bits("0001011");       // run 0, level -5
+      s.bits("1"), s.bits("01");            // end of block
+    }
+    else
+    {
+      s.bits(400, 10);
+    }
+    for (int b = 1; b < 6; ++b)
+    {
+      s.bits(static_cast<uint32_t>(100 * b), 10);
+    }
+  }
+  for (int gob = 1; gob < 7; ++gob)
+  {
+    s.startCode(gob);
+    s.bits(1, 5);
+    for (int mb = 0; mb < 10; ++mb)
+    {
+      s.bits("1");  // not coded
+    }
+  }
+  s.startCode(0x1F);
+  UvlcDecoder d;
+  const YuvPicture p = decodeOne(s.bytes(), d);
+  EXPECT_EQ(p.header.width, 160);
+  EXPECT_EQ(p.header.height, 120);
+  EXPECT_EQ(p.header.frame_number, 77u);
+  // Quantizer 1: DC step 2, value = level * 2 / 8.
+  EXPECT_EQ(at(p.y, 160, 8, 0), 100 * 2 / 8);   // MB 0, Y1
+  EXPECT_EQ(at(p.y, 160, 0, 8), 200 * 2 / 8);   // MB 0, Y2
+  EXPECT_EQ(at(p.y, 160, 8, 8), 300 * 2 / 8);   // MB 0, Y3
+  EXPECT_EQ(at(p.cb, 80, 0, 0), 400 * 2 / 8);   // MB 0, Cb
+  EXPECT_EQ(at(p.cr, 80, 7, 7), 500 * 2 / 8);   // MB 0, Cr
+  EXPECT_EQ(at(p.y, 160, 16, 0), 400 * 2 / 8);  // MB 1, Y0
+  // MB 0, Y0: F(0,0) = 998 * 2, F(0,1) = -3 * 3, F(0,3) = 7 * 5, F(1,2) = -5 * 5 (quantizer 1).
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      const double f = 998 * step(0, 0, 1) * basisValue(0, 0, x, y) - 3 * step(0, 1, 1) * basisValue(0, 1, x, y) +
+                       7 * step(0, 3, 1) * basisValue(0, 3, x, y) - 5 * step(1, 2, 1) * basisValue(1, 2, x, y);
+      EXPECT_NEAR(at(p.y, 160, x, y), std::min(255.0, f), 0.5 + 1e-3) << x << "," << y;
+    }
+  }
+  EXPECT_EQ(at(p.y, 160, 0, 0), 247);  // 249.5 - 1.56 + 5.14 - 5.66
+  EXPECT_EQ(at(p.y, 160, 0, 16), 0);   // GOB 1 not coded
+  EXPECT_EQ(at(p.y, 160, 0, 119), 0);  // uncoded margin (rows 112..119)
+}
+
 TEST(Uvlc, PictureSplitAtGobBoundariesAcrossDatagrams)
 {
   UvlcDecoder whole;

@@ -1,0 +1,42 @@
+#ifndef ARDRONE_DRIVER_ARDRONE1_CAMERA_H
+#define ARDRONE_DRIVER_ARDRONE1_CAMERA_H
+
+namespace ardrone_driver
+{
+// Where the front and bottom images sit in a decoded AR.Drone 1.0 picture, by the acknowledged
+// video:video_channel (docs/VIDEO_ARDRONE1.md): 0 front, 1 bottom, 2 front with a bottom inset,
+// 3 bottom with a front inset. The bottom camera is 176x144 (QCIF) and sits in the top-left corner
+// of the 320x240 stream picture; the insets are 88x72 (channel 2) and 58x42 (channel 3) in the
+// top-left corner, as ardrone_autonomy crops them (its constants: 174x144, 87x72, 58x42).
+struct CropRect
+{
+  int x = 0;
+  int y = 0;
+  int w = 0;
+  int h = 0;
+  bool empty() const
+  {
+    return w <= 0 || h <= 0;
+  }
+};
+
+struct Ardrone1Views
+{
+  CropRect front;   // empty when the picture carries no front image
+  CropRect bottom;  // empty when the picture carries no bottom image
+};
+
+constexpr int kArdrone1BottomWidthPx = 176;
+constexpr int kArdrone1BottomHeightPx = 144;
+constexpr int kArdrone1Channel2InsetWidthPx = 88;
+constexpr int kArdrone1Channel2InsetHeightPx = 72;
+constexpr int kArdrone1Channel3InsetWidthPx = 58;
+constexpr int kArdrone1Channel3InsetHeightPx = 42;
+
+// The views of a width x height picture on `channel`; false for a channel outside 0..3 or a
+// picture too small for the layout. Every rectangle returned lies inside the picture.
+bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out);
+
+}  // namespace ardrone_driver
+
+#endif  // ARDRONE_DRIVER_ARDRONE1_CAMERA_H

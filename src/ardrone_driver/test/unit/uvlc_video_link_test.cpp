@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "ardrone_driver/uvlc_video_link.h"
+
+namespace ardrone_driver
+{
+namespace
+{
+// A 176x144 test card: gradients and a sine pattern.
+std::vector<uint8_t> card(int w, int h, int phase)
+{
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      uint8_t* p = &rgb[(static_cast<size_t>(y) * w + x) * 3];
+      p[0] = static_cast<uint8_t>((x + phase) * 255 / (w + phase));
+      p[1] = static_cast<uint8_t>(y * 255 / h);
+      p[2] = static_cast<uint8_t>(128 + 90 * std::sin((x + phase) * 0.3) * std::cos(y * 0.2));
+    }
+  }
+  return rgb;
+}
+
+// The drone's side of the loopback: a UDP socket that answers on its own port.
+struct FakeDrone
+{
+  UdpSocket socket;
+  Endpoint client;
+  FakeDrone()
+  {
+    socket.bind("127.0.0.1", 0);
+  }
+  // Waits for one datagram; true if it is the 1-byte wake-up.
+  bool expectWakeup(double timeout_s = 1.0)
+  {
+    uint8_t b[16];
+    size_t n = 0;
+    Endpoint from;
+    if (socket.receive(b, sizeof(b), n, from, timeout_s) != IoResult::kData)
+    {
+      return false;
+    }
+    client = from;
+    return n == 1 && b[0] == 0x01;
+  }
+  bool nothingPending()
+  {
+    uint8_t b[16];
+    size_t n = 0;
+    Endpoint from;
+    return socket.receive(b, sizeof(b), n, from, 0.02) == IoResult::kTimeout;
+  }
+  void send(const std::vector<uint8_t>& d)
+  {
+    ASSERT_TRUE(socket.sendTo(client, d.data(), d.size())) << socket.lastError();
+  }
+};
+
+UvlcVideoLink::Params linkParams(const FakeDrone& drone)
+{
+  UvlcVideoLink::Params p;
+  p.drone_ip = "127.0.0.1";
+  p.drone_port = drone.socket.localPort();
+  p.local_ip = "127.0.0.1";
+  p.local_port = 0;
+  p.wakeup_timeout_s = 1.0;
+  return p;
+}
+
+// Polls (with a real receive wait, on the caller's clock value now_s) until an event other than
+// kNothing arrives or `tries` polls passed.
+UvlcVideoLink::Event pollFor(UvlcVideoLink& link, double now_s, YuvPicture& out, int tries = 20)
+{
+  UvlcVideoLink::Event e = UvlcVideoLink::Event::kNothing;
+  for (int i = 0; i < tries && e == UvlcVideoLink::Event::kNothing; ++i)
+  {
+    e = link.poll(now_s, 0.05, out);
+  }
+  return e;
+}
+
+TEST(UvlcVideoLink, WakesTheStreamDecodesPicturesAndResendsOnSilence)
+{
+  FakeDrone drone;
+  UvlcVideoLink link(linkParams(drone));
+  YuvPicture pic;
+
+  // Opening: the wake-up goes out at once, and not again within the timeout.
+  EXPECT_EQ(link.poll(0.0, 0.01, pic), UvlcVideoLink::Event::kNothing);
+  ASSERT_TRUE(drone.expectWakeup());
+  EXPECT_EQ(drone.client.port, link.localPort());
+  EXPECT_EQ(link.poll(0.5, 0.01, pic), UvlcVideoLink::Event::kNothing);
+  EXPECT_TRUE(drone.nothingPending());
+  EXPECT_EQ(link.wakeupsSent(), 1u);
+  // 1 s of silence: sent again (the SDK's read timeout).
+  link.poll(1.0, 0.01, pic);
+  ASSERT_TRUE(drone.expectWakeup());
+  EXPECT_EQ(link.wakeupsSent(), 2u);
+
+  // The drone streams: pictures decode; while data flows no wake-up is sent.
+  UvlcEncoder enc(UvlcEncoder::Params{2});
+  for (int k = 0; k < 5; ++k)
+  {
+    const std::vector<uint8_t> rgb = card(176, 144, k);
+    drone.send(enc.encodeRgb(rgb.data(), 176, 144, 176 * 3, 100 + k));
+    const double now = 1.2 + 0.3 * k;
+    ASSERT_EQ(pollFor(link, now, pic), UvlcVideoLink::Event::kPicture) << k;
+    EXPECT_EQ(pic.header.frame_number, 100u + k);
+    EXPECT_EQ(pic.header.width, 176);
+    std::vector<uint8_t> out;
+    ASSERT_TRUE(rgbFromYuv(pic, 0, 0, 176, 144, out));
+    EXPECT_GT(psnr8(rgb.data(), out.data(), out.size()), 30.0);
+    EXPECT_DOUBLE_EQ(link.lastDataTime(), now);
+  }
+  EXPECT_TRUE(drone.nothingPending());
+  EXPECT_EQ(link.wakeupsSent(), 2u);
+  EXPECT_EQ(link.datagrams(), 5u);
+
+  // A malformed datagram is dropped and counted; the next picture decodes.
+  drone.send({0xFF, 0xFF, 0xFF, 0xFF});
+  EXPECT_EQ(pollFor(link, 2.6, pic), UvlcVideoLink::Event::kDropped);
+  EXPECT_EQ(link.decoder().errorCount(UvlcError::kBadStartCode), 1u);
+  const std::vector<uint8_t> rgb = card(176, 144, 9);
+  drone.send(enc.encodeRgb(rgb.data(), 176, 144, 176 * 3, 200));
+  EXPECT_EQ(pollFor(link, 2.7, pic), UvlcVideoLink::Event::kPicture);
+  EXPECT_EQ(pic.header.frame_number, 200u);
+
+  // A stranger's datagram is ignored and does not count as drone data.
+  UdpSocket stranger;
+  stranger.bind("127.0.0.1", 0);
+  const uint8_t junk[4] = {1, 2, 3, 4};
+  ASSERT_TRUE(stranger.sendTo(makeEndpoint("127.0.0.1", link.localPort()), junk, sizeof(junk)));
+  EXPECT_EQ(pollFor(link, 2.8, pic), UvlcVideoLink::Event::kForeign);
+  EXPECT_EQ(link.foreignDatagrams(), 1u);
+  EXPECT_DOUBLE_EQ(link.lastDataTime(), 2.7);
+
+  // The stream stops: 1 s after the last picture the wake-up goes out again.
+  EXPECT_EQ(link.poll(3.5, 0.01, pic), UvlcVideoLink::Event::kNothing);
+  EXPECT_TRUE(drone.nothingPending());
+  link.poll(3.7, 0.01, pic);
+  ASSERT_TRUE(drone.expectWakeup());
+  EXPECT_EQ(link.wakeupsSent(), 3u);
+}
+
+TEST(UvlcVideoLink, RefusesBadParameters)
+{
+  UvlcVideoLink::Params p;
+  p.local_ip = "127.0.0.1";
+  p.wakeup_timeout_s = 0.0;
+  EXPECT_THROW(UvlcVideoLink{p}, std::invalid_argument);
+  p.wakeup_timeout_s = 1.0;
+  p.max_datagram_bytes = 10;
+  EXPECT_THROW(UvlcVideoLink{p}, std::invalid_argument);
+  p.max_datagram_bytes = 65536;
+  p.drone_ip = "not-an-ip";
+  EXPECT_THROW(UvlcVideoLink{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ardrone_driver
