@@ -1,6 +1,9 @@
 #include "ardrone_driver/ardrone1_camera.h"
 
 #include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace ardrone_driver
 {
@@ -43,6 +46,66 @@ bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out)
       return true;
     default:
       return false;
+  }
+}
+
+void resizeRgbArea(const uint8_t* src, int src_w, int src_h, uint8_t* dst, int dst_w, int dst_h, size_t dst_step)
+{
+  for (int y = 0; y < dst_h; ++y)
+  {
+    const int y0 = y * src_h / dst_h;
+    const int y1 = std::max(y0 + 1, (y + 1) * src_h / dst_h);
+    for (int x = 0; x < dst_w; ++x)
+    {
+      const int x0 = x * src_w / dst_w;
+      const int x1 = std::max(x0 + 1, (x + 1) * src_w / dst_w);
+      int sum[3] = {0, 0, 0};
+      for (int sy = y0; sy < y1; ++sy)
+      {
+        const uint8_t* p = src + (static_cast<size_t>(sy) * src_w + x0) * 3;
+        for (int sx = x0; sx < x1; ++sx, p += 3)
+        {
+          sum[0] += p[0];
+          sum[1] += p[1];
+          sum[2] += p[2];
+        }
+      }
+      const int n = (y1 - y0) * (x1 - x0);
+      uint8_t* d = dst + y * dst_step + x * 3;
+      for (int c = 0; c < 3; ++c)
+      {
+        d[c] = static_cast<uint8_t>((sum[c] + n / 2) / n);
+      }
+    }
+  }
+}
+
+void composeArdrone1Picture(int channel, const uint8_t* front_rgb, const uint8_t* bottom_rgb, std::vector<uint8_t>& rgb,
+                            int& width, int& height)
+{
+  if (channel < 0 || channel > 3)
+  {
+    throw std::invalid_argument("composeArdrone1Picture: channel " + std::to_string(channel) + " (must be 0..3)");
+  }
+  if (front_rgb == nullptr || bottom_rgb == nullptr)
+  {
+    throw std::invalid_argument("composeArdrone1Picture: both camera images are needed");
+  }
+  const bool front_large = channel == 0 || channel == 2;
+  width = front_large ? kArdrone1FrontWidthPx : kArdrone1BottomWidthPx;
+  height = front_large ? kArdrone1FrontHeightPx : kArdrone1BottomHeightPx;
+  const uint8_t* large = front_large ? front_rgb : bottom_rgb;
+  rgb.assign(large, large + static_cast<size_t>(width) * height * 3);
+  const size_t step = static_cast<size_t>(width) * 3;
+  if (channel == 2)
+  {
+    resizeRgbArea(bottom_rgb, kArdrone1BottomWidthPx, kArdrone1BottomHeightPx, rgb.data(),
+                  kArdrone1Channel2InsetWidthPx, kArdrone1Channel2InsetHeightPx, step);
+  }
+  else if (channel == 3)
+  {
+    resizeRgbArea(front_rgb, kArdrone1FrontWidthPx, kArdrone1FrontHeightPx, rgb.data(), kArdrone1Channel3InsetWidthPx,
+                  kArdrone1Channel3InsetHeightPx, step);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ardrone_driver/ardrone1_camera.h"
 #include "ardrone_driver/pave.h"
 #include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
@@ -630,6 +631,81 @@ TEST(Uvlc, BottomCropOfTheStreamBufferIsItsTopLeftCorner)
   EXPECT_EQ(bottom, crop(full, 320, 0, 0, 176, 144));
   std::vector<uint8_t> outside;
   EXPECT_FALSE(rgbFromYuv(p, 200, 0, 176, 144, outside));
+}
+
+// The emulator's side (compose the channel's picture, encode) against the driver's (decode, crop
+// by channel): each camera image comes back where it belongs. Misplacing a crop by two pixels
+// costs far more PSNR than the codec does.
+TEST(Uvlc, EveryChannelsCamerasComeBackInPlace)
+{
+  uint32_t width = 0;
+  uint32_t height = 0;
+  const std::vector<std::vector<uint8_t>> photos = realPictures(width, height);
+  ASSERT_EQ(photos.size(), 2u);
+  const std::vector<uint8_t> front = crop(photos[0], width, 160, 60, 320, 240);
+  const std::vector<uint8_t> bottom = crop(photos[1], width, 300, 150, 176, 144);
+  std::vector<uint8_t> bottom_inset(88 * 72 * 3);
+  resizeRgbArea(bottom.data(), 176, 144, bottom_inset.data(), 88, 72, 88 * 3);
+  std::vector<uint8_t> front_inset(58 * 42 * 3);
+  resizeRgbArea(front.data(), 320, 240, front_inset.data(), 58, 42, 58 * 3);
+
+  UvlcEncoder enc;  // the firmware's default quantizer, 31
+  for (int channel = 0; channel < 4; ++channel)
+  {
+    std::vector<uint8_t> picture;
+    int w = 0;
+    int h = 0;
+    composeArdrone1Picture(channel, front.data(), bottom.data(), picture, w, h);
+    EXPECT_EQ(w, channel == 0 || channel == 2 ? 320 : 176);
+    UvlcDecoder d;
+    const YuvPicture p = decodeOne(enc.encodeRgb(picture.data(), w, h, static_cast<size_t>(w) * 3, 3), d);
+    Ardrone1Views v;
+    ASSERT_TRUE(ardrone1Views(channel, p.header.width, p.header.height, v)) << channel;
+    // Expected content of each view, cut from the inputs.
+    struct Check
+    {
+      CropRect view;
+      std::vector<uint8_t> expected;
+    };
+    std::vector<Check> checks;
+    if (channel == 0)
+    {
+      checks.push_back({v.front, front});
+    }
+    if (channel == 1)
+    {
+      checks.push_back({v.bottom, bottom});
+    }
+    if (channel == 2)
+    {
+      checks.push_back({v.bottom, bottom_inset});
+      checks.push_back({v.front, crop(front, 320, 88, 0, 232, 240)});
+    }
+    if (channel == 3)
+    {
+      checks.push_back({v.front, front_inset});
+      checks.push_back({v.bottom, crop(bottom, 176, 58, 0, 118, 144)});
+    }
+    for (const Check& c : checks)
+    {
+      std::vector<uint8_t> got;
+      ASSERT_TRUE(rgbFromYuv(p, c.view.x, c.view.y, c.view.w, c.view.h, got));
+      ASSERT_EQ(got.size(), c.expected.size()) << channel;
+      const double psnr = psnr8(c.expected.data(), got.data(), got.size());
+      // Inset edges carry the neighbouring image through the shared 8x8 blocks: a lower floor.
+      EXPECT_GT(psnr, c.view.w < 120 ? 28.0 : 34.0) << "channel " << channel << " view at x " << c.view.x;
+      if (c.view.x + c.view.w + 2 <= p.header.width)
+      {
+        std::vector<uint8_t> shifted;
+        ASSERT_TRUE(rgbFromYuv(p, c.view.x + 2, c.view.y, c.view.w, c.view.h, shifted));
+        EXPECT_LT(psnr8(c.expected.data(), shifted.data(), shifted.size()), psnr - 3.0) << channel;
+      }
+    }
+  }
+  std::vector<uint8_t> out;
+  int w = 0;
+  int h = 0;
+  EXPECT_THROW(composeArdrone1Picture(4, front.data(), bottom.data(), out, w, h), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------
