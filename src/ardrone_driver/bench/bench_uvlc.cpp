@@ -1,14 +1,16 @@
 // bench_uvlc --out DIR [--data DIR]: AR.Drone 1.0 UVLC codec throughput on one core. The input is
 // a real photograph: the first H.264 IDR picture of test/data/pave.bin (decoded once with
 // libavcodec), cropped to 320x240 (the 1.0 stream picture) and 176x144 (its bottom camera).
-// Decode = UvlcDecoder::decode (bitstream to planar YCbCr) alone and followed by the rgb8
-// conversion the node publishes; encode = UvlcEncoder::encodeRgb. Quantizers 31 (the 1.0
-// firmware's default: table mode, steps of 2), 6 (the SDK's host default) and 1 (finest). Prints a table, writes
-// DIR/uvlc.json. The goal: decode >= 1000 fps at 320x240, so decoding is never the bottleneck of a 15 fps stream.
+// Rates are per second of the benchmark thread's CPU time (one core). Decode = UvlcDecoder::decode (bitstream to planar
+// YCbCr) alone and followed by the rgb8 conversion the node publishes; encode = UvlcEncoder::encodeRgb. Quantizers 31
+// (the 1.0 firmware's default: table mode, steps of 2), 6 (the SDK's host default) and 1 (finest). Prints a table,
+// writes DIR/uvlc.json. The goal: decode >= 1000 fps at 320x240, so decoding is never the bottleneck of a 15 fps
+// stream.
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -64,12 +66,22 @@ std::vector<uint8_t> crop(const std::vector<uint8_t>& rgb, uint32_t width, int x
   return out;
 }
 
-// Runs body() until kMinSeconds have passed; returns calls per second.
+double threadCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Runs body() until kMinSeconds of wall time have passed. Returns calls per second of this
+// thread's CPU time (one core; robust to other processes sharing the machine); wall_rate gets the
+// calls per second of wall time.
 template <typename F>
-double rate(F body)
+double rate(F body, double& wall_rate)
 {
   int n = 0;
   const Clock::time_point t0 = Clock::now();
+  const double c0 = threadCpuSeconds();
   double elapsed = 0.0;
   do
   {
@@ -80,7 +92,8 @@ double rate(F body)
     n += 20;
     elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   } while (elapsed < kMinSeconds);
-  return n / elapsed;
+  wall_rate = n / elapsed;
+  return n / (threadCpuSeconds() - c0);
 }
 
 void benchSize(const std::vector<uint8_t>& rgb, int w, int h, int quant,
@@ -99,16 +112,19 @@ void benchSize(const std::vector<uint8_t>& rgb, int w, int h, int quant,
   }
   figures.emplace_back("picture_" + tag + "_bytes", static_cast<double>(bytes.size()));
   figures.emplace_back("psnr_" + tag + "_db", psnr8(rgb.data(), out.data(), out.size()));
-  figures.emplace_back("decode_" + tag + "_fps", rate([&] { dec.decode(bytes.data(), bytes.size(), pic); }));
-  figures.emplace_back("decode_rgb_" + tag + "_fps", rate(
-                                                         [&]
-                                                         {
-                                                           dec.decode(bytes.data(), bytes.size(), pic);
-                                                           rgbFromYuv(pic, 0, 0, w, h, out);
-                                                         }));
   std::vector<uint8_t> encoded;
-  figures.emplace_back("encode_" + tag + "_fps",
-                       rate([&] { encoded = enc.encodeRgb(rgb.data(), w, h, static_cast<size_t>(w) * 3, 1); }));
+  const auto decode = [&] { dec.decode(bytes.data(), bytes.size(), pic); };
+  const auto decode_rgb = [&]
+  {
+    dec.decode(bytes.data(), bytes.size(), pic);
+    rgbFromYuv(pic, 0, 0, w, h, out);
+  };
+  const auto encode = [&] { encoded = enc.encodeRgb(rgb.data(), w, h, static_cast<size_t>(w) * 3, 1); };
+  double wall = 0.0;
+  figures.emplace_back("decode_" + tag + "_fps", rate(decode, wall));
+  figures.emplace_back("decode_" + tag + "_wall_fps", wall);
+  figures.emplace_back("decode_rgb_" + tag + "_fps", rate(decode_rgb, wall));
+  figures.emplace_back("encode_" + tag + "_fps", rate(encode, wall));
   if (dec.totalErrors() != 0 || encoded != bytes)
   {
     std::fprintf(stderr, "bench_uvlc: %s: errors while timing\n", tag.c_str());
@@ -165,7 +181,8 @@ int main(int argc, char** argv)
   json << "{\n  \"description\": \"ardrone_driver UVLC codec (Release, one core): decode (bitstream to YCbCr 4:2:0), "
           "decode + rgb8, and encode rates on a real photograph (first IDR of pave.bin, cropped to 320x240 and "
           "176x144), quantizers 31 (firmware default), 6 and 1; goal decode_320x240_q31_fps >= 1000\",\n";
-  json << "  \"units\": \"*_fps pictures per second, *_bytes bytes, *_db dB (RGB PSNR against the source)\"";
+  json << "  \"units\": \"*_fps pictures per second of one core's CPU time, *_wall_fps per second of wall time "
+          "(lower when other processes share the core), *_bytes bytes, *_db dB (RGB PSNR against the source)\"";
   for (const auto& f : figures)
   {
     json << ",\n  \"" << f.first << "\": " << f.second;

@@ -918,6 +918,12 @@ bool rgbFromYuv(const YuvPicture& picture, int x0, int y0, int w, int h, std::ve
   // JFIF: R = Y + 1.402 (Cr - 128); G = Y - .344136 (Cb - 128) - .714136 (Cr - 128); B = Y + 1.772 (Cb - 128)
   // (16.16 fixed point, chroma terms shared by the two pixels of a chroma sample).
   auto sat = [](int v) { return static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); };
+  auto put = [&sat](uint8_t* d, int yy, int dr, int dg, int db)
+  {
+    d[0] = sat((yy + dr) >> 16);
+    d[1] = sat((yy + dg) >> 16);
+    d[2] = sat((yy + db) >> 16);
+  };
   for (int y = 0; y < h; ++y)
   {
     const int sy = y0 + y;
@@ -927,21 +933,31 @@ bool rgbFromYuv(const YuvPicture& picture, int x0, int y0, int w, int h, std::ve
     uint8_t* d = rgb.data() + static_cast<size_t>(y) * w * 3;
     int sx = x0;
     const int end = x0 + w;
-    while (sx < end)
+    auto one = [&](int x, uint8_t* out)
+    {
+      const int u = pcb[x >> 1] - 128;
+      const int v = pcr[x >> 1] - 128;
+      put(out, py[x] << 16, 91881 * v + 32768, -22554 * u - 46802 * v + 32768, 116130 * u + 32768);
+    };
+    if ((sx & 1) != 0)
+    {
+      one(sx++, d);
+      d += 3;
+    }
+    // Pixel pairs sharing one chroma sample.
+    for (; sx + 1 < end; sx += 2, d += 6)
     {
       const int u = pcb[sx >> 1] - 128;
       const int v = pcr[sx >> 1] - 128;
       const int dr = 91881 * v + 32768;
       const int dg = -22554 * u - 46802 * v + 32768;
       const int db = 116130 * u + 32768;
-      const int n = ((sx & 1) == 0 && sx + 1 < end) ? 2 : 1;
-      for (int k = 0; k < n; ++k, ++sx, d += 3)
-      {
-        const int yy = py[sx] << 16;
-        d[0] = sat((yy + dr) >> 16);
-        d[1] = sat((yy + dg) >> 16);
-        d[2] = sat((yy + db) >> 16);
-      }
+      put(d, py[sx] << 16, dr, dg, db);
+      put(d + 3, py[sx + 1] << 16, dr, dg, db);
+    }
+    if (sx < end)
+    {
+      one(sx, d);
     }
   }
   return true;
