@@ -152,12 +152,14 @@ set(ARDRONE_VIDEO_CORE_SOURCES
   src/ardrone1_camera.cpp
   src/uvlc_codec.cpp
   src/uvlc_video_link.cpp
+  src/uvlc_video_server.cpp
 )
 set(ARDRONE_VIDEO_CORE_FILES
   ${ARDRONE_VIDEO_CORE_SOURCES}
   include/${PROJECT_NAME}/ardrone1_camera.h
   include/${PROJECT_NAME}/uvlc_codec.h
   include/${PROJECT_NAME}/uvlc_video_link.h
+  include/${PROJECT_NAME}/uvlc_video_server.h
 )
 foreach(f ${ARDRONE_VIDEO_CORE_FILES})
   file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")

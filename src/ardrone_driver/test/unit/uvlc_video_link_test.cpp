@@ -3,7 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include "ardrone_driver/ardrone1_camera.h"
 #include "ardrone_driver/uvlc_video_link.h"
+#include "ardrone_driver/uvlc_video_server.h"
 
 namespace ardrone_driver
 {
@@ -145,6 +147,57 @@ TEST(UvlcVideoLink, WakesTheStreamDecodesPicturesAndResendsOnSilence)
   link.poll(3.7, 0.01, pic);
   ASSERT_TRUE(drone.expectWakeup());
   EXPECT_EQ(link.wakeupsSent(), 3u);
+}
+
+// End to end on the loopback: the drone side (UvlcVideoServer, as the emulator runs it) learns the
+// client from the link's wake-up and streams every channel; the link decodes and the channel's
+// crops hold the two cameras' images.
+TEST(UvlcVideoLink, AgainstTheDroneSideServerEveryChannel)
+{
+  UvlcVideoServer::Params sp;
+  sp.bind_ip = "127.0.0.1";
+  sp.port = 0;
+  UvlcVideoServer server(sp);
+  UvlcVideoLink::Params lp;
+  lp.drone_ip = "127.0.0.1";
+  lp.drone_port = server.localPort();
+  lp.local_ip = "127.0.0.1";
+  UvlcVideoLink link(lp);
+  YuvPicture pic;
+
+  const std::vector<uint8_t> front = card(320, 240, 0);
+  const std::vector<uint8_t> bottom = card(176, 144, 40);
+  EXPECT_FALSE(server.sendPicture(0, front.data(), bottom.data(), 1));  // no client yet
+  link.poll(0.0, 0.01, pic);
+  ASSERT_TRUE(server.pollWakeup(0.0, 1.0));
+  ASSERT_TRUE(server.hasClient());
+  EXPECT_EQ(server.client().port, link.localPort());
+
+  for (int channel = 0; channel < 4; ++channel)
+  {
+    ASSERT_TRUE(server.sendPicture(channel, front.data(), bottom.data(), 10 + channel));
+    ASSERT_EQ(pollFor(link, 0.1 * channel, pic), UvlcVideoLink::Event::kPicture) << channel;
+    EXPECT_EQ(pic.header.frame_number, 10u + channel);
+    EXPECT_EQ(pic.header.quant, 31);
+    EXPECT_EQ(pic.header.width, channel == 0 || channel == 2 ? 320 : 176);
+    Ardrone1Views v;
+    ASSERT_TRUE(ardrone1Views(channel, pic.header.width, pic.header.height, v));
+    const CropRect& large = channel == 0 || channel == 2 ? v.front : v.bottom;
+    const std::vector<uint8_t>& src = channel == 0 || channel == 2 ? front : bottom;
+    const int src_w = channel == 0 || channel == 2 ? 320 : 176;
+    std::vector<uint8_t> got;
+    ASSERT_TRUE(rgbFromYuv(pic, large.x, large.y, large.w, large.h, got));
+    std::vector<uint8_t> expected;
+    for (int y = large.y; y < large.y + large.h; ++y)
+    {
+      const auto row = src.begin() + (static_cast<size_t>(y) * src_w + large.x) * 3;
+      expected.insert(expected.end(), row, row + large.w * 3);
+    }
+    EXPECT_GT(psnr8(expected.data(), got.data(), got.size()), 30.0) << channel;
+    EXPECT_EQ(channel >= 2, !v.front.empty() && !v.bottom.empty()) << channel;
+  }
+  EXPECT_EQ(server.picturesSent(), 4u);
+  EXPECT_EQ(link.decoder().totalErrors(), 0u);
 }
 
 TEST(UvlcVideoLink, RefusesBadParameters)
