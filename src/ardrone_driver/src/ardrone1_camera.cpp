@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ardrone_driver
 {
@@ -47,6 +48,33 @@ bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out)
     default:
       return false;
   }
+}
+
+int ardrone1Images(const YuvPicture& picture, int channel, double arrival_s, DecodedImage& front, DecodedImage& bottom)
+{
+  Ardrone1Views v;
+  if (!ardrone1Views(channel, picture.header.width, picture.header.height, v))
+  {
+    return 0;
+  }
+  int filled = 0;
+  const std::pair<const CropRect*, DecodedImage*> views[2] = {{&v.front, &front}, {&v.bottom, &bottom}};
+  for (int k = 0; k < 2; ++k)
+  {
+    const CropRect& r = *views[k].first;
+    DecodedImage& img = *views[k].second;
+    if (r.empty() || !rgbFromYuv(picture, r.x, r.y, r.w, r.h, img.rgb))
+    {
+      continue;
+    }
+    img.width = static_cast<uint32_t>(r.w);
+    img.height = static_cast<uint32_t>(r.h);
+    img.frame_number = picture.header.frame_number;
+    img.timestamp_ms = 0;  // UVLC pictures carry no drone timestamp
+    img.arrival_s = arrival_s;
+    filled |= k == 0 ? kArdrone1Front : kArdrone1Bottom;
+  }
+  return filled;
 }
 
 void resizeRgbArea(const uint8_t* src, int src_w, int src_h, uint8_t* dst, int dst_w, int dst_h, size_t dst_step)

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_driver/video_decoder.h"
+
 namespace ardrone_driver
 {
 // Where the front and bottom images sit in a decoded AR.Drone 1.0 picture, by the acknowledged
@@ -50,6 +53,14 @@ bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out);
 // std::invalid_argument on a channel outside 0..3 or wrongly sized images.
 void composeArdrone1Picture(int channel, const uint8_t* front_rgb, const uint8_t* bottom_rgb, std::vector<uint8_t>& rgb,
                             int& width, int& height);
+
+// The camera images a decoded picture carries on `channel` (the acknowledged video:video_channel),
+// as rgb8 DecodedImages stamped with the picture's frame number and arrival_s. Returns a bit mask:
+// kArdrone1Front if `front` was filled, kArdrone1Bottom if `bottom` was; 0 for an unknown channel
+// or a picture too small for the layout.
+constexpr int kArdrone1Front = 1;
+constexpr int kArdrone1Bottom = 2;
+int ardrone1Images(const YuvPicture& picture, int channel, double arrival_s, DecodedImage& front, DecodedImage& bottom);
 
 // Area-average resampling of packed rgb8 (for the insets and for the emulator's camera images).
 void resizeRgbArea(const uint8_t* src, int src_w, int src_h, uint8_t* dst, int dst_w, int dst_h, size_t dst_step);

@@ -195,6 +195,22 @@ TEST(UvlcVideoLink, AgainstTheDroneSideServerEveryChannel)
     }
     EXPECT_GT(psnr8(expected.data(), got.data(), got.size()), 30.0) << channel;
     EXPECT_EQ(channel >= 2, !v.front.empty() && !v.bottom.empty()) << channel;
+    // The same crops as labelled images, as the node publishes them.
+    DecodedImage fi;
+    DecodedImage bi;
+    const int mask = ardrone1Images(pic, channel, 7.5, fi, bi);
+    EXPECT_EQ(mask, channel == 0 ? kArdrone1Front : channel == 1 ? kArdrone1Bottom : kArdrone1Front | kArdrone1Bottom);
+    const DecodedImage& li = channel == 0 || channel == 2 ? fi : bi;
+    EXPECT_EQ(li.rgb, got);
+    EXPECT_EQ(li.width, static_cast<uint32_t>(large.w));
+    EXPECT_EQ(li.height, static_cast<uint32_t>(large.h));
+    EXPECT_EQ(li.frame_number, 10u + channel);
+    EXPECT_DOUBLE_EQ(li.arrival_s, 7.5);
+    if (channel == 1)
+    {
+      EXPECT_EQ(bi.width, 176u);
+      EXPECT_EQ(bi.height, 144u);
+    }
   }
   EXPECT_EQ(server.picturesSent(), 4u);
   EXPECT_EQ(link.decoder().totalErrors(), 0u);
