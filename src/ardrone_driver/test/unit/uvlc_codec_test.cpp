@@ -430,6 +430,44 @@ TEST(Uvlc, TheDeveloperGuidesWorkedExampleBlockParses)
   EXPECT_EQ(at(p.y, 160, 0, 119), 0);  // uncoded margin (rows 112..119)
 }
 
+TEST(Uvlc, InterPictureTypeDecodesLikeIntraAsTheSdkDoes)
+{
+  // Same macroblock data, header picture type 1 (inter): UVLC has no motion compensation.
+  HandStream s;
+  s.startCode(0);
+  s.bits(1, 2);
+  s.bits(1, 3);  // 88x72: 5 macroblocks x 4 GOBs coded
+  s.bits(kUvlcPictureInter, 3);
+  s.bits(3, 5);
+  s.bits(5, 32);
+  for (int gob = 0; gob < 4; ++gob)
+  {
+    if (gob > 0)
+    {
+      s.startCode(gob);
+      s.bits(3, 5);
+    }
+    for (int mb = 0; mb < 5; ++mb)
+    {
+      s.bits("0");
+      s.bits(0x80, 8);
+      for (int b = 0; b < 6; ++b)
+      {
+        s.bits(static_cast<uint32_t>(50 + gob * 10 + mb), 10);
+      }
+    }
+  }
+  s.startCode(0x1F);
+  UvlcDecoder d;
+  const YuvPicture p = decodeOne(s.bytes(), d);
+  EXPECT_EQ(p.header.picture_type, kUvlcPictureInter);
+  EXPECT_EQ(p.header.width, 88);
+  EXPECT_EQ(p.header.height, 72);
+  // DC step 1 + 3 = 4: value = level / 2.
+  EXPECT_EQ(at(p.y, 88, 3 * 16 + 1, 2 * 16 + 1), (50 + 20 + 3) * 4 / 8);
+  EXPECT_EQ(at(p.y, 88, 85, 10), 0);  // uncoded margin columns 80..87
+}
+
 TEST(Uvlc, PictureSplitAtGobBoundariesAcrossDatagrams)
 {
   UvlcDecoder whole;
