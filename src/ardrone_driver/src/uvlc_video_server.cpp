@@ -73,4 +73,30 @@ bool UvlcVideoServer::sendPicture(int channel, const uint8_t* front_rgb, const u
   return true;
 }
 
+bool UvlcVideoServer::sendCameraImages(int channel, const uint8_t* front_rgb, int front_w, int front_h,
+                                       const uint8_t* bottom_rgb, int bottom_w, int bottom_h, uint32_t frame_number)
+{
+  const bool need_front = channel != 1;
+  const bool need_bottom = channel != 0;
+  if ((need_front && (front_rgb == nullptr || front_w <= 0 || front_h <= 0)) ||
+      (need_bottom && (bottom_rgb == nullptr || bottom_w <= 0 || bottom_h <= 0)))
+  {
+    throw std::invalid_argument("UvlcVideoServer: channel " + std::to_string(channel) +
+                                " needs the images of the cameras it shows");
+  }
+  front_.assign(static_cast<size_t>(kArdrone1FrontWidthPx) * kArdrone1FrontHeightPx * 3, 0);
+  bottom_.assign(static_cast<size_t>(kArdrone1BottomWidthPx) * kArdrone1BottomHeightPx * 3, 0);
+  if (need_front)
+  {
+    resizeRgbArea(front_rgb, front_w, front_h, front_.data(), kArdrone1FrontWidthPx, kArdrone1FrontHeightPx,
+                  static_cast<size_t>(kArdrone1FrontWidthPx) * 3);
+  }
+  if (need_bottom)
+  {
+    resizeRgbArea(bottom_rgb, bottom_w, bottom_h, bottom_.data(), kArdrone1BottomWidthPx, kArdrone1BottomHeightPx,
+                  static_cast<size_t>(kArdrone1BottomWidthPx) * 3);
+  }
+  return sendPicture(channel, front_.data(), bottom_.data(), frame_number);
+}
+
 }  // namespace ardrone_driver

@@ -48,6 +48,12 @@ public:
   // std::invalid_argument on a bad channel.
   bool sendPicture(int channel, const uint8_t* front_rgb, const uint8_t* bottom_rgb, uint32_t frame_number);
 
+  // The same from camera images of any size (packed rgb8, rows 3 * width bytes): each is first
+  // resampled (area average) to the 1.0's 320x240 front / 176x144 bottom picture. A camera that is
+  // not shown on `channel` may be passed as nullptr.
+  bool sendCameraImages(int channel, const uint8_t* front_rgb, int front_w, int front_h, const uint8_t* bottom_rgb,
+                        int bottom_w, int bottom_h, uint32_t frame_number);
+
   uint16_t localPort() const
   {
     return socket_.localPort();
@@ -78,6 +84,8 @@ private:
   bool has_client_ = false;
   double last_wakeup_s_ = 0.0;
   std::vector<uint8_t> picture_;
+  std::vector<uint8_t> front_;
+  std::vector<uint8_t> bottom_;
   std::vector<uint8_t> last_;
   uint64_t sent_ = 0;
   uint64_t bytes_ = 0;

@@ -214,6 +214,21 @@ TEST(UvlcVideoLink, AgainstTheDroneSideServerEveryChannel)
   }
   EXPECT_EQ(server.picturesSent(), 4u);
   EXPECT_EQ(link.decoder().totalErrors(), 0u);
+
+  // Camera images of other sizes (a simulator's 352x288 bottom camera) are resampled first; a
+  // flat grey image stays flat grey.
+  const std::vector<uint8_t> grey(352 * 288 * 3, 100);
+  ASSERT_TRUE(server.sendCameraImages(1, nullptr, 0, 0, grey.data(), 352, 288, 20));
+  ASSERT_EQ(pollFor(link, 1.0, pic), UvlcVideoLink::Event::kPicture);
+  EXPECT_EQ(pic.header.width, 176);
+  DecodedImage fi;
+  DecodedImage bi;
+  ASSERT_EQ(ardrone1Images(pic, 1, 1.0, fi, bi), kArdrone1Bottom);
+  for (size_t i = 0; i < bi.rgb.size(); i += 997)
+  {
+    EXPECT_NEAR(bi.rgb[i], 100, 1) << i;
+  }
+  EXPECT_THROW(server.sendCameraImages(0, nullptr, 0, 0, grey.data(), 352, 288, 21), std::invalid_argument);
 }
 
 TEST(UvlcVideoLink, RefusesBadParameters)
