@@ -17,9 +17,9 @@
 #include <utility>
 #include <vector>
 
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -37,10 +37,10 @@ std::vector<uint8_t> firstIdrRgb(const std::string& path, uint32_t& width, uint3
     std::exit(1);
   }
   const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  PaveParser parser;
+  ardrone_protocol::PaveParser parser;
   parser.feed(d.data(), d.size());
   VideoDecoder decoder;
-  PaveFrame f;
+  ardrone_protocol::PaveFrame f;
   while (parser.next(f))
   {
     DecodedImage img;

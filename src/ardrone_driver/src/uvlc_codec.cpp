@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "ardrone_driver/pave.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -406,20 +406,21 @@ UvlcStatus UvlcDecoder::decode(const uint8_t* data, size_t size, YuvPicture& out
 {
   if (size >= 4 && std::memcmp(data, "PaVE", 4) == 0)
   {
-    PaveHeader h;
-    if (size < kPaveMinHeaderBytes || !parsePaveHeader(data, size, h))
+    ardrone_protocol::PaveHeader h;
+    if (size < ardrone_protocol::kPaveMinHeaderBytes || !ardrone_protocol::parsePaveHeader(data, size, h))
     {
       return drop(UvlcError::kTruncated, "PaVE header cut short (" + std::to_string(size) + " bytes)");
     }
-    if (h.video_codec == kPaveCodecP264)
+    if (h.video_codec == ardrone_protocol::kPaveCodecP264)
     {
       return drop(UvlcError::kP264Unsupported, "PaVE frame " + std::to_string(h.frame_number) + " is P264");
     }
-    if (h.video_codec != kPaveCodecVlib)
+    if (h.video_codec != ardrone_protocol::kPaveCodecVlib)
     {
       return drop(UvlcError::kUnsupportedCodec, "PaVE codec " + std::to_string(h.video_codec));
     }
-    if (h.header_size < kPaveMinHeaderBytes || h.header_size > size || h.payload_size > size - h.header_size)
+    if (h.header_size < ardrone_protocol::kPaveMinHeaderBytes || h.header_size > size ||
+        h.payload_size > size - h.header_size)
     {
       return drop(UvlcError::kTruncated, "PaVE frame " + std::to_string(h.frame_number) + " announces " +
                                              std::to_string(h.payload_size) + " payload bytes, " +

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ardrone_driver/drone_link.h"
+#include "ardrone_protocol/config_keys.h"
 
 namespace ardrone_driver
 {
@@ -29,7 +29,7 @@ void UvlcVideoLink::Params::validate() const
 UvlcVideoLink::UvlcVideoLink(const Params& params) : params_(params)
 {
   params_.validate();
-  drone_ = makeEndpoint(params_.drone_ip, params_.drone_port);
+  drone_ = ardrone_protocol::makeEndpoint(params_.drone_ip, params_.drone_port);
   socket_.bind(params_.local_ip, params_.local_port);
   buffer_.resize(params_.max_datagram_bytes);
 }
@@ -40,20 +40,21 @@ UvlcVideoLink::Event UvlcVideoLink::poll(double now_s, double timeout_s, YuvPict
   if (now_s - silent_since >= params_.wakeup_timeout_s && now_s - last_wakeup_s_ >= params_.wakeup_timeout_s)
   {
     // The SDK sends the wake-up when the socket opens and again after every read timeout.
-    if (socket_.sendTo(drone_, &kVideoWakeup, 1))
+    if (socket_.sendTo(drone_, &ardrone_protocol::kVideoWakeup, 1))
     {
       ++wakeups_;
     }
     last_wakeup_s_ = now_s;
   }
   size_t size = 0;
-  Endpoint from;
-  const IoResult r = socket_.receive(buffer_.data(), buffer_.size(), size, from, std::max(0.0, timeout_s));
-  if (r == IoResult::kTimeout)
+  ardrone_protocol::Endpoint from;
+  const ardrone_protocol::IoResult r =
+      socket_.receive(buffer_.data(), buffer_.size(), size, from, std::max(0.0, timeout_s));
+  if (r == ardrone_protocol::IoResult::kTimeout)
   {
     return Event::kNothing;
   }
-  if (r != IoResult::kData)
+  if (r != ardrone_protocol::IoResult::kData)
   {
     return Event::kSocketError;
   }

@@ -31,8 +31,8 @@ bool UvlcVideoServer::pollWakeup(double now_s, double timeout_s)
   while (true)
   {
     size_t size = 0;
-    Endpoint from;
-    if (socket_.receive(buffer, sizeof(buffer), size, from, wait) != IoResult::kData)
+    ardrone_protocol::Endpoint from;
+    if (socket_.receive(buffer, sizeof(buffer), size, from, wait) != ardrone_protocol::IoResult::kData)
     {
       break;
     }

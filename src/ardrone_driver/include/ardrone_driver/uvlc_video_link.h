@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/net.h"
 #include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_protocol/net.h"
 
 namespace ardrone_driver
 {
@@ -82,8 +82,8 @@ public:
 
 private:
   Params params_;
-  Endpoint drone_;
-  UdpSocket socket_;
+  ardrone_protocol::Endpoint drone_;
+  ardrone_protocol::UdpSocket socket_;
   UvlcDecoder decoder_;
   std::vector<uint8_t> buffer_;
   double last_data_s_ = -1.0;

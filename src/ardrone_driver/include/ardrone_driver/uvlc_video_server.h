@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/net.h"
 #include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_protocol/net.h"
 
 namespace ardrone_driver
 {
@@ -38,7 +38,7 @@ public:
   {
     return has_client_;
   }
-  const Endpoint& client() const
+  const ardrone_protocol::Endpoint& client() const
   {
     return client_;
   }
@@ -78,9 +78,9 @@ public:
 
 private:
   Params params_;
-  UdpSocket socket_;
+  ardrone_protocol::UdpSocket socket_;
   UvlcEncoder encoder_;
-  Endpoint client_;
+  ardrone_protocol::Endpoint client_;
   bool has_client_ = false;
   double last_wakeup_s_ = 0.0;
   std::vector<uint8_t> picture_;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -46,9 +46,9 @@ bool fuzzUvlc(const uint8_t* data, size_t size)
     std::vector<uint8_t> datagram(data + at, data + at + len);
     if (pave)
     {
-      PaveHeader h;
-      h.video_codec = kPaveCodecVlib;
-      datagram = encodePaveFrame(h, datagram.data(), datagram.size());
+      ardrone_protocol::PaveHeader h;
+      h.video_codec = ardrone_protocol::kPaveCodecVlib;
+      datagram = ardrone_protocol::encodePaveFrame(h, datagram.data(), datagram.size());
     }
     const uint64_t errors = decoder.totalErrors();
     const uint64_t pictures = decoder.picturesDecoded();

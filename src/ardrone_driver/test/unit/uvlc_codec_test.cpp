@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "ardrone_driver/ardrone1_camera.h"
-#include "ardrone_driver/pave.h"
 #include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
+#include "ardrone_protocol/pave.h"
 
 namespace ardrone_driver
 {
@@ -557,15 +557,15 @@ std::vector<std::vector<uint8_t>> realPictures(uint32_t& width, uint32_t& height
 {
   std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/pave.bin", std::ios::binary);
   const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  PaveParser parser;
+  ardrone_protocol::PaveParser parser;
   parser.feed(d.data(), d.size());
   VideoDecoder decoder;
   std::vector<std::vector<uint8_t>> idr;
-  PaveFrame f;
+  ardrone_protocol::PaveFrame f;
   while (parser.next(f))
   {
     DecodedImage img;
-    if (decoder.decode(f, img) == VideoDecodeStatus::kImage && f.header.frame_type == kPaveFrameIdr)
+    if (decoder.decode(f, img) == VideoDecodeStatus::kImage && f.header.frame_type == ardrone_protocol::kPaveFrameIdr)
     {
       idr.push_back(img.rgb);
       width = img.width;
@@ -753,15 +753,15 @@ TEST(Uvlc, PaveWrappedPicturesDecodeLikeRawOnes)
   const std::vector<uint8_t> raw = buildPicture(0, kGobs, true, true);
   UvlcDecoder d0;
   const YuvPicture ref = decodeOne(raw, d0);
-  PaveHeader h;
-  h.video_codec = kPaveCodecVlib;
+  ardrone_protocol::PaveHeader h;
+  h.video_codec = ardrone_protocol::kPaveCodecVlib;
   h.encoded_width = h.display_width = kW;
   h.encoded_height = h.display_height = kH;
   h.frame_number = kFrame;
   for (uint16_t header_size : {64, 68})
   {
     h.header_size = header_size;
-    const std::vector<uint8_t> wire = encodePaveFrame(h, raw.data(), raw.size());
+    const std::vector<uint8_t> wire = ardrone_protocol::encodePaveFrame(h, raw.data(), raw.size());
     UvlcDecoder d;
     const YuvPicture p = decodeOne(wire, d);
     EXPECT_EQ(p.y, ref.y);
@@ -786,14 +786,14 @@ TEST(Uvlc, P264AndOtherCodecsAreRefusedByName)
   EXPECT_EQ(d.lastError(), UvlcError::kP264Unsupported);
   EXPECT_NE(std::string(toString(UvlcError::kP264Unsupported)).find("P264"), std::string::npos);
 
-  PaveHeader h;
-  h.video_codec = kPaveCodecP264;
-  std::vector<uint8_t> wire = encodePaveFrame(h, p264.data(), p264.size());
+  ardrone_protocol::PaveHeader h;
+  h.video_codec = ardrone_protocol::kPaveCodecP264;
+  std::vector<uint8_t> wire = ardrone_protocol::encodePaveFrame(h, p264.data(), p264.size());
   EXPECT_EQ(d.decode(wire.data(), wire.size(), p), UvlcStatus::kDropped);
   EXPECT_EQ(d.errorCount(UvlcError::kP264Unsupported), 2u);
 
-  h.video_codec = kPaveCodecMpeg4Avc;
-  wire = encodePaveFrame(h, p264.data(), p264.size());
+  h.video_codec = ardrone_protocol::kPaveCodecMpeg4Avc;
+  wire = ardrone_protocol::encodePaveFrame(h, p264.data(), p264.size());
   EXPECT_EQ(d.decode(wire.data(), wire.size(), p), UvlcStatus::kDropped);
   EXPECT_EQ(d.lastError(), UvlcError::kUnsupportedCodec);
   EXPECT_EQ(d.totalErrors(), 3u);
@@ -841,9 +841,9 @@ TEST(UvlcMalformed, TruncatedPicture)
   expectDroppedThenRecovers(early, UvlcError::kTruncated);
   expectDroppedThenRecovers({}, UvlcError::kTruncated);
   // A PaVE frame announcing more payload than the datagram holds.
-  PaveHeader h;
-  h.video_codec = kPaveCodecVlib;
-  std::vector<uint8_t> wire = encodePaveFrame(h, good.data(), good.size());
+  ardrone_protocol::PaveHeader h;
+  h.video_codec = ardrone_protocol::kPaveCodecVlib;
+  std::vector<uint8_t> wire = ardrone_protocol::encodePaveFrame(h, good.data(), good.size());
   wire.resize(wire.size() - 100);
   expectDroppedThenRecovers(wire, UvlcError::kTruncated);
 }

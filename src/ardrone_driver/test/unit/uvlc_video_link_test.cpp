@@ -31,8 +31,8 @@ std::vector<uint8_t> card(int w, int h, int phase)
 // The drone's side of the loopback: a UDP socket that answers on its own port.
 struct FakeDrone
 {
-  UdpSocket socket;
-  Endpoint client;
+  ardrone_protocol::UdpSocket socket;
+  ardrone_protocol::Endpoint client;
   FakeDrone()
   {
     socket.bind("127.0.0.1", 0);
@@ -42,8 +42,8 @@ struct FakeDrone
   {
     uint8_t b[16];
     size_t n = 0;
-    Endpoint from;
-    if (socket.receive(b, sizeof(b), n, from, timeout_s) != IoResult::kData)
+    ardrone_protocol::Endpoint from;
+    if (socket.receive(b, sizeof(b), n, from, timeout_s) != ardrone_protocol::IoResult::kData)
     {
       return false;
     }
@@ -54,8 +54,8 @@ struct FakeDrone
   {
     uint8_t b[16];
     size_t n = 0;
-    Endpoint from;
-    return socket.receive(b, sizeof(b), n, from, 0.02) == IoResult::kTimeout;
+    ardrone_protocol::Endpoint from;
+    return socket.receive(b, sizeof(b), n, from, 0.02) == ardrone_protocol::IoResult::kTimeout;
   }
   void send(const std::vector<uint8_t>& d)
   {
@@ -133,10 +133,10 @@ TEST(UvlcVideoLink, WakesTheStreamDecodesPicturesAndResendsOnSilence)
   EXPECT_EQ(pic.header.frame_number, 200u);
 
   // A stranger's datagram is ignored and does not count as drone data.
-  UdpSocket stranger;
+  ardrone_protocol::UdpSocket stranger;
   stranger.bind("127.0.0.1", 0);
   const uint8_t junk[4] = {1, 2, 3, 4};
-  ASSERT_TRUE(stranger.sendTo(makeEndpoint("127.0.0.1", link.localPort()), junk, sizeof(junk)));
+  ASSERT_TRUE(stranger.sendTo(ardrone_protocol::makeEndpoint("127.0.0.1", link.localPort()), junk, sizeof(junk)));
   EXPECT_EQ(pollFor(link, 2.8, pic), UvlcVideoLink::Event::kForeign);
   EXPECT_EQ(link.foreignDatagrams(), 1u);
   EXPECT_DOUBLE_EQ(link.lastDataTime(), 2.7);
