@@ -28,7 +28,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ardrone_video_core
   CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
   DEPENDS EIGEN3 YAML_CPP
 )
@@ -77,7 +77,7 @@ add_library(${PROJECT_NAME}_ros
 )
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ardrone_video_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
@@ -141,7 +141,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
-  target_link_libraries(driver_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(driver_rostest ardrone_video_core ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
@@ -199,9 +199,9 @@ foreach(f ${ARDRONE_VIDEO_CORE_FILES})
 endforeach()
 add_library(ardrone_video_core ${ARDRONE_VIDEO_CORE_SOURCES})
 target_include_directories(ardrone_video_core PUBLIC include)
-# The protocol headers (PaVE, sockets) are part of its interface: their include directories go
-# with it (ROS-free, as for the driver core).
-target_include_directories(ardrone_video_core SYSTEM PUBLIC ${ARDRONE_DRIVER_CORE_INCLUDES})
+# Its headers include the protocol's (PaVE, sockets): users add ARDRONE_DRIVER_CORE_INCLUDES, as
+# for the driver core.
+target_include_directories(ardrone_video_core SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_link_libraries(ardrone_video_core PUBLIC ${PROJECT_NAME}_core)
 target_compile_options(ardrone_video_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 install(TARGETS ardrone_video_core
@@ -214,6 +214,7 @@ install(TARGETS ardrone_video_core
 add_executable(bench_uvlc bench/bench_uvlc.cpp)
 target_link_libraries(bench_uvlc ardrone_video_core)
 target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+target_include_directories(bench_uvlc SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -221,6 +222,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
   target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)
   target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_uvlc_codec_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 endif()
 
@@ -228,14 +230,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
   target_link_libraries(driver_uvlc_fuzz_corpus_test ardrone_video_core gtest_main)
   target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   catkin_add_gtest(driver_ardrone1_camera_test test/unit/ardrone1_camera_test.cpp)
   target_link_libraries(driver_ardrone1_camera_test ardrone_video_core gtest_main)
   target_compile_options(driver_ardrone1_camera_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_ardrone1_camera_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 
   # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
   catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
   target_link_libraries(driver_uvlc_video_link_test ardrone_video_core gtest_main)
   target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_include_directories(driver_uvlc_video_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 endif()

@@ -15,8 +15,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "ardrone_driver/ardrone1_camera.h"
 #include "ardrone_driver/ros/conversions.h"
 #include "ardrone_driver/ros/param_reader.h"
+#include "ardrone_driver/uvlc_video_link.h"
 
 namespace ardrone_driver
 {
@@ -143,10 +145,8 @@ DriverRos::DriverRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 
   if (params_.link.model == 1)
   {
-    ROS_WARN_NAMED(
-        "video",
-        "AR.Drone 1.0: its UVLC/P264 video is NOT decoded by this driver; no images will be published on "
-        "ardrone/front/image_raw or ardrone/bottom/image_raw (the UDP video stream is kept awake and counted)");
+    ROS_INFO_NAMED("video",
+                   "AR.Drone 1.0: UVLC video (codec 0x20) over UDP is decoded; P264 (0x40) is refused and counted");
   }
   ROS_INFO_NAMED("link", "AR.Drone %d.0 at %s: navdata UDP %d, AT UDP %d, video %s %d, control TCP %d",
                  params_.link.model, params_.drone_ip.c_str(), params_.navdata_port, params_.at_port,
@@ -447,51 +447,68 @@ void DriverRos::videoTcpLoop()
 
 void DriverRos::videoUdpLoop()
 {
-  ardrone_protocol::PaveParser::Params pave_params;
-  pave_params.max_payload_bytes = static_cast<size_t>(params_.video_max_payload_bytes);
-  ardrone_protocol::PaveParser parser(pave_params);
-  VideoDecoder decoder;
-  ardrone_protocol::UdpSocket udp;
-  udp.bind(params_.local_ip, static_cast<uint16_t>(params_.video_local_port));
-  std::vector<uint8_t> buffer(1 << 16);
-  double last_wakeup = -1e9;
-  double last_data = -1e9;
+  // AR.Drone 1.0: UVLC pictures over UDP (docs/VIDEO_ARDRONE1.md); the link sends the wake-up
+  // byte on open and whenever the stream has been silent for 1 s, as the SDK does.
+  UvlcVideoLink::Params lp;
+  lp.drone_ip = params_.drone_ip;
+  lp.drone_port = static_cast<uint16_t>(params_.video_port);
+  lp.local_ip = params_.local_ip;
+  lp.local_port = static_cast<uint16_t>(params_.video_local_port);
+  UvlcVideoLink link(lp);
+  YuvPicture picture;
+  uint64_t foreign = 0;
   while (running_)
   {
-    const double now = monoNow();
-    if (now - last_data > 1.0 && now - last_wakeup >= 1.0)
-    {
-      // The SDK re-sends the wake-up byte whenever a read times out (1 s).
-      udp.sendTo(video_ep_, &ardrone_protocol::kVideoWakeup, 1);
-      last_wakeup = now;
-    }
-    size_t size = 0;
-    ardrone_protocol::Endpoint from;
-    if (udp.receive(buffer.data(), buffer.size(), size, from, 0.1) != ardrone_protocol::IoResult::kData)
-    {
-      continue;
-    }
-    if (from != video_ep_)
-    {
-      ++foreign_datagrams_;
-      continue;
-    }
-    last_data = monoNow();
+    const UvlcVideoLink::Event e = link.poll(monoNow(), 0.1, picture);
+    const double arrival_s = ros::Time::now().toSec();
+    foreign_datagrams_ += link.foreignDatagrams() - foreign;
+    foreign = link.foreignDatagrams();
     {
       std::lock_guard<std::mutex> lock(video_mutex_);
-      video_.connected = true;
-      video_.bytes += size;
-      ++video_.udp_datagrams;
-    }
-    if (size >= 4 && std::equal(buffer.begin(), buffer.begin() + 4, "PaVE"))
-    {
-      parser.feed(buffer.data(), size, ros::Time::now().toSec());
-      ardrone_protocol::PaveFrame frame;
-      while (parser.next(frame))
+      video_.connected = link.datagrams() > 0 && monoNow() - link.lastDataTime() < 2.0;
+      video_.bytes = link.bytes();
+      video_.udp_datagrams = link.datagrams();
+      video_.uvlc_pictures = link.decoder().picturesDecoded();
+      for (size_t k = 0; k < video_.uvlc_errors.size(); ++k)
       {
-        handleFrame(frame, decoder);
+        video_.uvlc_errors[k] = link.decoder().errorCount(static_cast<UvlcError>(k));
       }
-      copyVideoCounters(parser, decoder);
+    }
+    if (e == UvlcVideoLink::Event::kDropped)
+    {
+      ROS_WARN_THROTTLE_NAMED(5.0, "video", "UVLC datagram dropped: %s (%s)", toString(link.decoder().lastError()),
+                              link.decoder().lastErrorDetail().c_str());
+    }
+    if (e != UvlcVideoLink::Event::kPicture)
+    {
+      continue;
+    }
+    int channel = -1;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      channel = link_.activeVideoChannel();
+    }
+    DecodedImage front;
+    DecodedImage bottom;
+    const int shown = channel < 0 ? 0 : ardrone1Images(picture, channel, arrival_s, front, bottom);
+    if (shown == 0)
+    {
+      // Before video:video_channel is acknowledged the camera is unknown: no image rather than a
+      // mislabelled one.
+      std::lock_guard<std::mutex> lock(video_mutex_);
+      ++video_.unlabelled;
+      continue;
+    }
+    const ros::Time stamp = ros::Time(arrival_s) - ros::Duration(params_.video_latency_s);
+    // ardrone/image_raw carries the large image of the channel (front on 0 and 2, bottom on 1 and 3).
+    const bool bottom_large = channel == 1 || channel == 3;
+    if (shown & kArdrone1Bottom)
+    {
+      publishCameraImage(bottom, true, bottom_large, stamp);
+    }
+    if (shown & kArdrone1Front)
+    {
+      publishCameraImage(front, false, !bottom_large, stamp);
     }
   }
 }
@@ -530,7 +547,11 @@ void DriverRos::publishImage(DecodedImage& image, const ros::Time& stamp)
     ++video_.unlabelled;
     return;
   }
-  const bool bottom = channel == 1;
+  publishCameraImage(image, channel == 1, true, stamp);
+}
+
+void DriverRos::publishCameraImage(DecodedImage& image, bool bottom, bool active, const ros::Time& stamp)
+{
   const std::string& frame_id = bottom ? params_.bottom_camera_frame_id : params_.front_camera_frame_id;
   auto msg = boost::make_shared<sensor_msgs::Image>();
   toImageMsg(image, stamp, frame_id, *msg);
@@ -547,7 +568,10 @@ void DriverRos::publishImage(DecodedImage& image, const ros::Time& stamp)
   }
   info->header = msg->header;
   (bottom ? bottom_pub_ : front_pub_).publish(msg, info);
-  active_pub_.publish(msg, info);
+  if (active)
+  {
+    active_pub_.publish(msg, info);
+  }
   ++images_published_;
 }
 
@@ -825,9 +849,10 @@ void DriverRos::diagnoseVideo(diagnostic_updater::DiagnosticStatusWrapper& stat)
     std::lock_guard<std::mutex> lock(video_mutex_);
     v = video_;
   }
-  if (params_.link.model == 1)
+  if (params_.link.model == 1 && v.uvlc_pictures == 0)
   {
-    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "AR.Drone 1.0 video (UVLC/P264) is not decoded: no images");
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 v.connected ? "AR.Drone 1.0: no UVLC picture decoded yet" : "AR.Drone 1.0 video: no datagram yet");
   }
   else if (!v.connected)
   {
@@ -851,6 +876,14 @@ void DriverRos::diagnoseVideo(diagnostic_updater::DiagnosticStatusWrapper& stat)
   for (size_t i = 0; i < v.decode.size(); ++i)
   {
     stat.add(std::string("decoder: ") + toString(static_cast<VideoDecodeStatus>(i)), v.decode[i]);
+  }
+  if (params_.link.model == 1)
+  {
+    stat.add("UVLC pictures", v.uvlc_pictures);
+    for (size_t i = 0; i < v.uvlc_errors.size(); ++i)
+    {
+      stat.add(std::string("UVLC: ") + toString(static_cast<UvlcError>(i)), v.uvlc_errors[i]);
+    }
   }
 }
 

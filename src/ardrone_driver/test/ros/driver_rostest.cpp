@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "ardrone_driver/drone_link.h"
+#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_protocol/at_commands.h"
 #include "ardrone_protocol/navdata.h"
 #include "ardrone_protocol/net.h"
@@ -449,15 +450,23 @@ private:
     }
   }
 
-  // AR.Drone 1.0 UDP video: answers the wake-up byte with raw (non-PaVE) datagrams, as the
-  // UVLC stream would be, every 66 ms while stream_udp_video is set.
+  // AR.Drone 1.0 UDP video: answers the wake-up byte with raw (non-PaVE) UVLC pictures, 176x144
+  // (the bottom camera's QCIF picture), every 66 ms (15 fps) while stream_udp_video is set; every
+  // fourth datagram is garbage, which the driver must count and drop.
   void videoUdpLoop()
   {
     std::vector<uint8_t> buf(2048);
     ardrone_protocol::Endpoint client;
     bool have_client = false;
     double next = 0.0;
-    const std::vector<uint8_t> uvlc(1000, 0x5A);
+    const std::vector<uint8_t> garbage(1000, 0x5A);
+    std::vector<uint8_t> card(176 * 144 * 3);
+    for (size_t i = 0; i < card.size(); ++i)
+    {
+      card[i] = static_cast<uint8_t>((i / 3 % 176) + (i % 3) * 40);
+    }
+    UvlcEncoder encoder;
+    uint32_t frame = 0;
     while (running_)
     {
       size_t size = 0;
@@ -471,6 +480,8 @@ private:
       }
       if (have_client && stream_udp_video && wallNow() >= next)
       {
+        const std::vector<uint8_t> uvlc =
+            ++frame % 4 == 0 ? garbage : encoder.encodeRgb(card.data(), 176, 144, 176 * 3, frame);
         video_udp_.sendTo(client, uvlc.data(), uvlc.size());
         next = wallNow() + 0.066;
       }
@@ -1075,10 +1086,32 @@ TEST(Model1, NavdataAndConfiguration)
   ASSERT_TRUE(waitFor([] { return lastLinkLevel() == diagnostic_msgs::DiagnosticStatus::OK; }, 10.0));
 }
 
-TEST(Model1, VideoIsKeptAwakeButNotDecoded)
+TEST(Model1, UvlcVideoDecodedOnTheBottomTopic)
 {
   ASSERT_TRUE(waitFor([] { return g_peer->wakeups() >= 1; }, 10.0)) << "no UDP video wake-up byte";
-  // The video task says, clearly, that 1.0 video is not decoded; datagrams are counted.
+  // The launch asks for the bottom camera: 176x144 rgb8 images with their camera_info, at about the
+  // peer's 15 fps less the garbage quarter.
+  ASSERT_TRUE(waitFor([] { return g_bottom.size() >= 5; }, 10.0)) << "no bottom image from the UVLC stream";
+  g_bottom.clear();
+  ros::WallDuration(2.0).sleep();
+  const auto images = g_bottom.copy();
+  EXPECT_GE(images.size(), 10u);
+  EXPECT_LE(images.size(), 30u);
+  for (const auto& m : images)
+  {
+    EXPECT_EQ(m.first->width, 176u);
+    EXPECT_EQ(m.first->height, 144u);
+    EXPECT_EQ(m.first->encoding, "rgb8");
+    EXPECT_EQ(m.first->step, 176u * 3u);
+  }
+  ASSERT_FALSE(images.empty());
+  // The test card's red channel is its column (x % 176): decoded within the codec's error.
+  const sensor_msgs::Image& img = *images.back().first;
+  EXPECT_NEAR(img.data[(10 * 176 + 100) * 3], 100, 6);
+  EXPECT_NEAR(img.data[(100 * 176 + 20) * 3], 20, 6);
+  EXPECT_GE(g_bottom_info.size(), 1u);
+  EXPECT_EQ(g_front.size(), 0u);
+  // The garbage datagrams are counted by reason in the video diagnostics.
   std::map<std::string, std::string> values;
   std::string message;
   ASSERT_TRUE(waitFor(
@@ -1087,19 +1120,17 @@ TEST(Model1, VideoIsKeptAwakeButNotDecoded)
         for (const auto& d : g_diagnostics.copy())
         {
           values.clear();
-          if (diagLevel(*d.first, "video", &message, &values) == diagnostic_msgs::DiagnosticStatus::WARN &&
-              values.count("UDP datagrams") && std::stoi(values["UDP datagrams"]) > 5)
+          if (diagLevel(*d.first, "video", &message, &values) == diagnostic_msgs::DiagnosticStatus::OK &&
+              values.count("UVLC: bad start code") && std::stoi(values["UVLC: bad start code"]) > 2 &&
+              values.count("UVLC pictures") && std::stoi(values["UVLC pictures"]) > 10)
           {
             return true;
           }
         }
         return false;
       },
-      10.0));
-  EXPECT_NE(message.find("not decoded"), std::string::npos) << message;
-  ros::WallDuration(1.0).sleep();
-  EXPECT_EQ(g_bottom.size(), 0u);  // no garbage images
-  EXPECT_EQ(g_front.size(), 0u);
+      10.0))
+      << message;
   // A silent stream gets the wake-up byte again (the SDK re-sends it after a 1 s read timeout).
   const int before = g_peer->wakeups();
   g_peer->stream_udp_video = false;

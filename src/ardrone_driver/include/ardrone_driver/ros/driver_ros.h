@@ -23,6 +23,7 @@
 
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
+#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/net.h"
 #include "ardrone_protocol/pave.h"
@@ -52,6 +53,8 @@ private:
     uint64_t udp_datagrams = 0;
     std::array<uint64_t, static_cast<size_t>(ardrone_protocol::PaveError::kCount)> pave_errors{};
     std::array<uint64_t, static_cast<size_t>(VideoDecodeStatus::kCount)> decode{};
+    uint64_t uvlc_pictures = 0;  // AR.Drone 1.0: UVLC pictures decoded
+    std::array<uint64_t, static_cast<size_t>(UvlcError::kCount)> uvlc_errors{};
     bool connected = false;
   };
   struct BatteryInfo
@@ -71,6 +74,8 @@ private:
   void handleFrame(const ardrone_protocol::PaveFrame& frame, VideoDecoder& decoder);
   void publishNavdata(const ardrone_protocol::NavdataPacket& packet, const ros::Time& stamp);
   void publishImage(DecodedImage& image, const ros::Time& stamp);
+  // Publishes on the front or bottom topic (and on ardrone/image_raw when `active`).
+  void publishCameraImage(DecodedImage& image, bool bottom, bool active, const ros::Time& stamp);
   void logEvents(const std::vector<LinkEvent>& events);
   void copyVideoCounters(const ardrone_protocol::PaveParser& parser, const VideoDecoder& decoder);
 
