@@ -28,6 +28,7 @@ Private parameters (all checked; unknown ones are warned about):
   ~pose_from_truth (bool)  when the bag has ground truth, start the EKF at the true pose of the
                            first truth message at or after ~start (through ~set_pose_service)
   ~set_pose_service (str)  the EKF's set_pose service (ardrone_msgs/SetPose)
+  ~advertise_delay_s (float) wall seconds between rosbag play's advertising and its first message
 """
 import os
 import shutil
@@ -63,6 +64,7 @@ PARAMS = {
     "autonomy_prefix": (str, "/ardrone_autonomy/input"),
     "compression": (str, "lz4"),
     "pose_from_truth": (bool, True),
+    "advertise_delay_s": (float, 1.5),
     "set_pose_service": (str, "/ardrone_ekf/set_pose"),
 }
 
@@ -89,13 +91,14 @@ def read_params():
     return values
 
 
-def save_map(service, directory, timeout_s=60.0):
-    """Calls the map save service with `directory`; returns (ok, message)."""
+def save_map(service, directory, timeout_s=5.0):
+    """Calls the map save service with `directory`; returns (ok, message), ok None when the
+    service does not exist (no mapping node runs)."""
     try:
         rospy.wait_for_service(service, timeout=timeout_s)
         cls = rosservice.get_service_class_by_name(service)
     except (rospy.ROSException, rosservice.ROSServiceException) as e:
-        return False, "map save service %s is not available: %s" % (service, e)
+        return None, "%s is not available (%s): no mapping node runs" % (service, e)
     req = cls._request_class()
     strings = [s for s, kind in zip(req.__slots__, req._slot_types) if kind == "string"]
     if len(strings) != 1:
@@ -207,7 +210,10 @@ class BagPlayer(object):
         found = find_node("rosbag", "play")
         if not found:
             raise RuntimeError("cannot find rosbag's play executable")
-        cmd = [found[0], "--clock", "-q", "-r", repr(self.p["rate"]), "-s", repr(self.p["start"]),
+        # -d: rosbag play advertises every topic, then waits this long (wall) before the first
+        # message, so that the stack's subscribers are connected and nothing is lost at the start.
+        cmd = [found[0], "--clock", "-q", "-d", repr(self.p["advertise_delay_s"]), "-r", repr(self.p["rate"]),
+               "-s", repr(self.p["start"]),
                os.path.abspath(self.p["bag"]), "--topics"] + report["play_topics"] + report["remaps"]
         rospy.loginfo("bag_player: playing %s (%s format, %.1f s from %.1f s, rate %g)", self.p["bag"],
                       report["format"], max(0.0, report["duration_s"] - self.p["start"]), self.p["start"],
@@ -261,7 +267,9 @@ class BagPlayer(object):
                     if os.path.exists(partial):
                         shutil.rmtree(partial)
                     ok, message = save_map(self.p["save_service"], partial)
-                    if ok and os.path.isdir(partial):
+                    if ok is None:
+                        rospy.logwarn("bag_player: no map saved: %s", message)
+                    elif ok and os.path.isdir(partial):
                         publish_map(partial, os.path.join(self.results, "map"))
                         rospy.loginfo("bag_player: map saved to %s", os.path.join(self.results, "map"))
                     else:
@@ -277,7 +285,7 @@ class BagPlayer(object):
         bag_ok, bag_message, counts = bag_state(run_bag)
         self.summary.update({"outcome": outcome, "run_bag_ok": bag_ok, "run_bag": bag_message,
                              "recorded": counts})
-        if outcome == "success" and bag_ok:
+        if outcome in ("success", "map_not_saved") and bag_ok:
             metrics = bag_metrics(run_bag)
             metrics.update({"source_bag": os.path.abspath(self.p["bag"]), "format": report["format"],
                             "rate": self.p["rate"], "start_s": self.p["start"]})

@@ -40,12 +40,14 @@ def truth(t):
     forward/left/up (m/s), altitude (m), body specific force (m/s^2) and body rates (rad/s)."""
     yaw = 0.4 + 0.25 * t
     roll, pitch = 0.05 * math.sin(t), 0.04 * math.cos(t)
-    v_fwd, v_left, v_up = 0.4, 0.2 * math.sin(0.5 * t), 0.05 * math.cos(t)
+    # From hover, as a recording starts: the forward speed ramps up over 2 s.
+    ramp = 0.5 * (1.0 - math.cos(math.pi * t / 2.0)) if t < 2.0 else 1.0
+    v_fwd, v_left, v_up = 0.4 * ramp, 0.2 * math.sin(0.5 * t), 0.05 * math.sin(t)
     g = 9.80665
     # Gravity's reaction in the body frame of a drone tilted by roll, pitch (yaw irrelevant).
     f = (-g * math.sin(pitch), g * math.sin(roll) * math.cos(pitch), g * math.cos(roll) * math.cos(pitch))
     w = (0.05 * math.cos(t), -0.04 * math.sin(t), 0.25)
-    return {"roll": roll, "pitch": pitch, "yaw": yaw, "v": (v_fwd, v_left, v_up), "altitude": 0.8 + 0.1 * math.sin(t),
+    return {"roll": roll, "pitch": pitch, "yaw": yaw, "v": (v_fwd, v_left, v_up), "altitude": 0.8 + 0.05 * (1.0 - math.cos(t)),
             "accel": f, "gyro": w}
 
 
