@@ -138,9 +138,9 @@ def inspect_bag(path, fmt="auto", autonomy_prefix="/ardrone_autonomy/input", all
             return r
         r["out_of_order"] = {t: {"count": n, "largest_step_back_s": round(w, 6)} for t, (n, w) in back.items()}
         for topic, (n, worst) in sorted(back.items()):
-            (r["warnings"] if allow_out_of_order else r["errors"]).append("%s: %d messages on %s are stamped earlier than one before them (largest step back "
-                               "%.3f s): out of order; the EKF would refuse or reset on them. Re-stamp or reorder "
-                               "the bag, or pass allow_out_of_order:=true to play it anyway" %
-                               (path, n, topic, worst))
+            message = ("%s: %d messages on %s are stamped earlier than one before them (largest step back %.3f s): "
+                       "out of order; the EKF would refuse or reset on them. Re-stamp or reorder the bag, or pass "
+                       "allow_out_of_order:=true to play it anyway" % (path, n, topic, worst))
+            (r["warnings"] if allow_out_of_order else r["errors"]).append(message)
     r["ok"] = not r["errors"]
     return r

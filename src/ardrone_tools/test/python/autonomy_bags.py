@@ -47,8 +47,8 @@ def truth(t):
     # Gravity's reaction in the body frame of a drone tilted by roll, pitch (yaw irrelevant).
     f = (-g * math.sin(pitch), g * math.sin(roll) * math.cos(pitch), g * math.cos(roll) * math.cos(pitch))
     w = (0.05 * math.cos(t), -0.04 * math.sin(t), 0.25)
-    return {"roll": roll, "pitch": pitch, "yaw": yaw, "v": (v_fwd, v_left, v_up), "altitude": 0.8 + 0.05 * (1.0 - math.cos(t)),
-            "accel": f, "gyro": w}
+    return {"roll": roll, "pitch": pitch, "yaw": yaw, "v": (v_fwd, v_left, v_up),
+            "altitude": 0.8 + 0.05 * (1.0 - math.cos(t)), "accel": f, "gyro": w}
 
 
 def positions(times, step=0.001):
