@@ -4,8 +4,10 @@
   <version>0.1.0</version>
   <description>
     Experiment tools of the AR.Drone localization suite: the motion-model validation runner (the
-    paper's Table 1, Figure 9 and hover statistics on ardrone_sim_core, with plots) and the run
-    supervisor that records an experiment's bag and ends the launch once the autopilot is done.
+    paper's Table 1, Figure 9 and hover statistics on ardrone_sim_core, with plots), the run
+    supervisor that records an experiment's bag and ends the launch once the autopilot is done,
+    the bag player of launch/bag.launch with its run metrics, and the ardrone_autonomy bag bridge
+    (offline converter and live node) that reads that driver's bags without it installed.
   </description>
   <maintainer email="maintainers@ardrone-localization.org">AR.Drone localization maintainers</maintainer>
   <license>BSD</license>
@@ -18,12 +20,22 @@
   <depend>libopencv-dev</depend>
   <depend>visual_map</depend>
 
+  <exec_depend>ardrone_msgs</exec_depend>
   <exec_depend>catkin</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslib</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosservice</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
 
   <test_depend>ardrone_autopilot</test_depend>
   <test_depend>ardrone_driver</test_depend>
