@@ -94,6 +94,26 @@ def convert_bag(in_path, out_path, params=None, frames_file=None, compression="l
     }
 
 
+def decode(raw, classes):
+    """The message in a rospy.AnyMsg, deserialized with a class built from the type and definition
+    in its connection header (cached in `classes`); raises ValueError when it cannot be."""
+    header = getattr(raw, "_connection_header", None) or {}
+    msg_type, definition = header.get("type"), header.get("message_definition")
+    if not msg_type or definition is None:
+        raise ValueError("no type or message definition in the connection header")
+    if msg_type not in classes:
+        try:
+            classes[msg_type] = genpy.dynamic.generate_dynamic(msg_type, definition)[msg_type]
+        except Exception as e:  # genmsg raises several unrelated types on a bad definition
+            classes[msg_type] = "cannot build %s from its definition: %s" % (msg_type, e)
+    if isinstance(classes[msg_type], str):
+        raise ValueError(classes[msg_type])
+    try:
+        return classes[msg_type]().deserialize(raw._buff)
+    except genpy.DeserializationError as e:
+        raise ValueError("a %s message cannot be decoded: %s" % (msg_type, e))
+
+
 def _read_param(name, default):
     return rospy.get_param("~" + name, default)
 
@@ -119,28 +139,11 @@ class LiveBridge(object):
         self.reported = 0
         rospy.Timer(rospy.Duration(5.0), self.report)
 
-    def message_class(self, msg):
-        header = getattr(msg, "_connection_header", None) or {}
-        msg_type, definition = header.get("type"), header.get("message_definition")
-        if not msg_type or definition is None:
-            return None
-        if msg_type not in self.classes:
-            try:
-                self.classes[msg_type] = genpy.dynamic.generate_dynamic(msg_type, definition)[msg_type]
-            except Exception as e:  # genmsg raises several unrelated types on a bad definition
-                rospy.logerr("autonomy_bridge: cannot build %s from its definition: %s", msg_type, e)
-                self.classes[msg_type] = None
-        return self.classes[msg_type]
-
     def on_message(self, raw, topic):
-        cls = self.message_class(raw)
-        if cls is None:
-            rospy.logwarn_throttle(10.0, "autonomy_bridge: %s arrives without a usable message definition" % topic)
-            return
         try:
-            msg = cls().deserialize(raw._buff)
-        except genpy.DeserializationError as e:
-            rospy.logwarn_throttle(10.0, "autonomy_bridge: %s: message cannot be decoded (%s)" % (topic, e))
+            msg = decode(raw, self.classes)
+        except ValueError as e:
+            rospy.logwarn_throttle(10.0, "autonomy_bridge: %s: %s" % (topic, e))
             return
         if self.mounts is not None:
             for t in self.mounts.transforms:

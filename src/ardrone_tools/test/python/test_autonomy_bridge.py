@@ -13,7 +13,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import autonomy_bags as ab  # noqa: E402
 
 from ardrone_tools.autonomy_bridge import Bridge, check_params  # noqa: E402
-from ardrone_tools.autonomy_io import convert_bag  # noqa: E402
+from ardrone_tools.autonomy_io import convert_bag, decode  # noqa: E402
 
 SUITE = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", ".."))
 FRAMES = os.path.join(SUITE, "config", "frames.yaml")
@@ -196,3 +196,36 @@ def test_refuses_what_it_cannot_convert_and_writes_nothing(tmp_path):
     with pytest.raises(ValueError, match="not indexed"):
         convert_bag(str(tmp_path / "cut.bag"), str(tmp_path / "out.bag"))
     assert not os.path.exists(str(tmp_path / "out.bag")) and not os.path.exists(str(tmp_path / "out.bag.partial"))
+
+
+def test_live_decoding_from_the_connection_header():
+    """What the live node does with each rospy.AnyMsg: build the class from the definition the
+    publisher (rosbag play) sends, deserialize, convert: the same result as offline."""
+    import io
+
+    import rospy
+    n = ab.autonomy_messages(2.0, "full", ab.navdata_class(), 7)[0][1]
+    buf = io.BytesIO()
+    n.serialize(buf)
+    raw = rospy.AnyMsg()
+    raw._buff = buf.getvalue()
+    raw._connection_header = {"type": n._type, "message_definition": n._full_text, "md5sum": n._md5sum}
+    classes = {}
+    msg = decode(raw, classes)
+    assert msg._type == "ardrone_autonomy/Navdata" and msg.rotZ == pytest.approx(n.rotZ)
+    live = dict(Bridge().convert("/ardrone/navdata", msg))
+    offline = dict(Bridge().convert("/ardrone/navdata", n))
+    # Equal up to the float32 of the wire (the offline path reads float32 from the bag too).
+    assert live["/ardrone/navdata"].yaw == pytest.approx(offline["/ardrone/navdata"].yaw, abs=1e-6)
+    assert live["/ardrone/velocity"].twist.twist.linear.y == pytest.approx(
+        offline["/ardrone/velocity"].twist.twist.linear.y, abs=1e-6)
+    raw._connection_header = {"type": n._type}
+    with pytest.raises(ValueError, match="no type or message definition"):
+        decode(raw, classes)
+    raw._connection_header = {"type": n._type, "message_definition": n._full_text}
+    raw._buff = raw._buff[:20]
+    with pytest.raises(ValueError, match="cannot be decoded"):
+        decode(raw, classes)
+    raw._connection_header = {"type": "x/Broken", "message_definition": "flaot32 a\n"}
+    with pytest.raises(ValueError, match="cannot build x/Broken"):
+        decode(raw, classes)
