@@ -50,10 +50,13 @@
     <arg name="localization" value="$(arg localization)"/>
   </include>
 
-  <!-- Mapping and localization: include/visual_map.launch (map_dir = $(arg map), mapping =
-       $(arg mapping)) and include/localizer.launch (map_dir = $(arg map)) go here, each behind
-       its argument, once those nodes exist. The player already saves the map through
-       /visual_map/save when mapping is true and records /localizer/pose and /localizer/result. -->
+  <!-- Mapping and localization go here once visual_map and the localizer are merged:
+       include/visual_map.launch if="$(eval mapping or localization)" (the localizer matches
+       against its feature cells) with map_dir = $(arg map), mapping = $(arg mapping) and
+       save_on_exit = false (the player saves through /visual_map/save after a complete playback;
+       a save at exit would also write a refused or failed run's map), and
+       include/localizer.launch if="$(arg localization)". The player already records
+       /localizer/pose and /localizer/result. -->
 
   <!-- Idle unless an ardrone_autonomy bag is playing: it listens under /ardrone_autonomy/input. -->
   <node pkg="ardrone_tools" type="autonomy_bridge" name="autonomy_bridge" output="screen">
