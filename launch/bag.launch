@@ -4,9 +4,10 @@
      Plays the bag with rosbag play (clock from the bag, use_sim_time) through the EKF (and, when
      their launch files exist, visual_map and the localizer). The bag is this suite's (sim.launch's
      or record.launch's run.bag) or one recorded with ardrone_autonomy: format:=auto tells them
-     apart by their message types; an ardrone_autonomy bag's topics are remapped under
-     /ardrone_autonomy/input and converted live by ardrone_tools' autonomy_bridge (topics, frames,
-     SI units; config/autonomy_bridge.yaml). Recorded estimates (/ardrone_ekf/*, /localizer/*) are
+     apart by their message types; an ardrone_autonomy bag is converted into this suite's topics,
+     frames and SI units (config/autonomy_bridge.yaml) into RESULTS/.input_suite.bag first and that
+     is played (bridge:=live: its topics are remapped under /ardrone_autonomy/input and
+     ardrone_tools' autonomy_bridge node converts them as they are played). Recorded estimates (/ardrone_ekf/*, /localizer/*) are
      not played: the stack recomputes them.
      ardrone_tools' bag_player checks the bag first and refuses a missing, unreadable, truncated or
      out-of-order bag, or one with neither driver's topics, with one message (RESULTS/bag_summary.json
@@ -34,6 +35,8 @@
   <arg name="initial_yaw" default="0.0"/>
   <arg name="pose_from_truth" default="true" doc="start the EKF at the bag's first true pose, when it has one"/>
   <arg name="allow_out_of_order" default="false" doc="play a bag whose stamps go backwards (the EKF drops or resets)"/>
+  <arg name="bridge" default="convert"
+       doc="ardrone_autonomy bags: convert (into RESULTS/.input_suite.bag first, then played: nothing dropped on a loaded machine) or live (autonomy_bridge node under rosbag play)"/>
   <arg name="bridge_config" default="$(dirname)/../config/autonomy_bridge.yaml" doc="ardrone_autonomy bridge parameters"/>
   <arg name="bottom_calibration" default=""
        doc="camera_info YAML replacing an ardrone_autonomy bag's bottom camera_info ('' = the bag's; needed when it is all zeros)"/>
@@ -58,8 +61,10 @@
        include/localizer.launch if="$(arg localization)". The player already records
        /localizer/pose and /localizer/result. -->
 
-  <!-- Idle unless an ardrone_autonomy bag is playing: it listens under /ardrone_autonomy/input. -->
-  <node pkg="ardrone_tools" type="autonomy_bridge" name="autonomy_bridge" output="screen">
+  <!-- bridge:=live: converts an ardrone_autonomy bag's topics, remapped under /ardrone_autonomy/input,
+       as they are played (idle for this suite's bags). -->
+  <node if="$(eval bridge == 'live')" pkg="ardrone_tools" type="autonomy_bridge" name="autonomy_bridge"
+        output="screen">
     <rosparam command="load" file="$(arg bridge_config)"/>
     <param if="$(eval bottom_calibration != '')" name="bridge/bottom_calibration" value="$(arg bottom_calibration)"/>
     <param name="frames_file" value="$(dirname)/../config/frames.yaml"/>
@@ -78,9 +83,12 @@
     <param name="compression" value="$(arg compression)"/>
     <param name="ready_timeout_s" type="double" value="$(arg ready_timeout_s)"/>
     <param name="autonomy_prefix" value="/ardrone_autonomy/input"/>
-    <!-- Play once the EKF and the bridge listen. -->
-    <rosparam param="ready_topics" if="$(arg ekf)">[/ardrone/imu, /ardrone/velocity, /ardrone_autonomy/input/ardrone/navdata]</rosparam>
-    <rosparam param="ready_topics" unless="$(arg ekf)">[/ardrone_autonomy/input/ardrone/navdata]</rosparam>
+    <param name="bridge_mode" value="$(arg bridge)"/>
+    <rosparam command="load" file="$(arg bridge_config)"/>
+    <param if="$(eval bottom_calibration != '')" name="bridge/bottom_calibration" value="$(arg bottom_calibration)"/>
+    <param name="frames_file" value="$(dirname)/../config/frames.yaml"/>
+    <!-- Play once the EKF (and the live bridge) listen. -->
+    <rosparam param="ready_topics" subst_value="true">$(eval '[' + ', '.join((['/ardrone/imu', '/ardrone/velocity'] if ekf else []) + (['/ardrone_autonomy/input/ardrone/navdata'] if bridge == 'live' else [])) + ']')</rosparam>
     <!-- Truth (played from the bag) and every estimate the stack makes. -->
     <rosparam param="record_topics">
       [/ground_truth/odometry, /ardrone_ekf/odometry, /ardrone_ekf/surface_height,

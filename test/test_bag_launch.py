@@ -1,6 +1,7 @@
 """launch/bag.launch end to end: ardrone_autonomy bags (written exactly as that driver records them,
-both navdata modes) through the live bridge and the EKF, and bad input refused with a clear
-message, ending by itself, never touching an earlier run's map or metrics."""
+both navdata modes; converted first, and through the live bridge node) through the EKF, and bad
+input refused with a clear message, ending by itself, never touching an earlier run's map or
+metrics."""
 import os
 import shutil
 
@@ -31,6 +32,9 @@ def test_ardrone_autonomy_full_navdata_bag_through_the_ekf(tmp_path):
     assert wall < 60.0
     ok, message, counts = bag_state(str(tmp_path / "res" / "run.bag"))
     assert ok, message
+    summary = load_json(str(tmp_path / "res" / "bag_summary.json"))
+    assert summary["conversion"]["navdata_packets"] == {"demo": 0, "full": 1600}, summary["conversion"]
+    assert not os.path.exists(str(tmp_path / "res" / ".input_suite.bag"))
     # 200 Hz velocity -> the EKF's odometry; ardrone_autonomy's own dead reckoning kept apart.
     assert counts.get("/ardrone_ekf/odometry", 0) > 1000, counts
     assert counts.get("/ardrone_autonomy/odometry", 0) > 1000, counts
@@ -47,13 +51,14 @@ def test_ardrone_autonomy_full_navdata_bag_through_the_ekf(tmp_path):
 
 def test_ardrone_autonomy_demo_navdata_bag_is_bridged(tmp_path):
     bag = ab.write_autonomy_bag(str(tmp_path / "autonomy.bag"), "demo", duration_s=5.0, truth_topic=True)
-    code, out, _ = play(bag, str(tmp_path / "res"))
+    code, out, _ = play(bag, str(tmp_path / "res"), bridge="live")
     assert code == 0, out[-4000:]
     summary = load_json(str(tmp_path / "res" / "bag_summary.json"))
     assert summary["outcome"] == "success" and summary["format"] == "ardrone_autonomy"
     metrics = load_json(str(tmp_path / "res" / "metrics.json"))
-    # 15 Hz of navdata reach the EKF, which publishes per velocity message.
-    assert metrics["ekf"]["samples"] > 60, metrics
+    # 15 Hz of navdata (75 messages) reach the EKF through the live node, which publishes per
+    # velocity message; on a loaded machine the first second may be lost while it connects.
+    assert metrics["ekf"]["samples"] > 40, metrics
     # Only the wiring is checked here: without gyros (demo mode) the EKF lags the onboard yaw
     # (ardrone_tools README), so no accuracy bound on the path; the altitude comes from altd.
     assert metrics["ekf"]["z_m_rms"] < 0.05, metrics

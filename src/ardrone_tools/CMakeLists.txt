@@ -36,7 +36,7 @@ target_compile_definitions(motion_validation PRIVATE
   ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
 catkin_install_python(PROGRAMS scripts/run_supervisor scripts/validate_motion_model scripts/bag_player
-  scripts/autonomy_bridge scripts/convert_autonomy_bag scripts/run_metrics
+  scripts/autonomy_bridge scripts/convert_autonomy_bag scripts/run_metrics scripts/bench_autonomy_bridge
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(TARGETS ${PROJECT_NAME}_core

@@ -23,6 +23,9 @@ SUITE_TYPES = {
     "/cmd_vel": "geometry_msgs/Twist",
     "/ardrone/takeoff": "std_msgs/Empty",
     "/ardrone/land": "std_msgs/Empty",
+    "/ardrone/reset": "std_msgs/Empty",
+    # A converted ardrone_autonomy bag's onboard dead reckoning (for comparison; nothing uses it).
+    "/ardrone_autonomy/odometry": "nav_msgs/Odometry",
 }
 SUITE_REQUIRED = ("/ardrone/imu", "/ardrone/velocity")
 AUTONOMY_REQUIRED = ("/ardrone/navdata", "/ardrone/imu")

@@ -29,6 +29,12 @@ Private parameters (all checked; unknown ones are warned about):
                            first truth message at or after ~start (through ~set_pose_service)
   ~set_pose_service (str)  the EKF's set_pose service (ardrone_msgs/SetPose)
   ~advertise_delay_s (float) wall seconds between rosbag play's advertising and its first message
+  ~bridge_mode (str)       ardrone_autonomy bags: convert (into RESULTS/.input_suite.bag first, then
+                           play that: nothing dropped however loaded the machine) or live (play it
+                           remapped under ~autonomy_prefix for the autonomy_bridge node)
+  ~bridge (dict)           the bridge's parameters (config/autonomy_bridge.yaml's `bridge`)
+  ~frames_file (str)       sensor mounts written to the converted bag's /tf_static
+  ~keep_converted (bool)   keep RESULTS/.input_suite.bag after the run
 """
 import os
 import shutil
@@ -44,6 +50,7 @@ import rosservice
 from ardrone_msgs.srv import SetPose, SetPoseRequest
 from roslib.packages import find_node
 
+from ardrone_tools.autonomy_io import convert_bag
 from ardrone_tools.bag_check import bag_state
 from ardrone_tools.bag_inspect import TRUTH_TOPIC, inspect_bag
 from ardrone_tools.run_metrics import bag_metrics, write_json
@@ -65,6 +72,10 @@ PARAMS = {
     "compression": (str, "lz4"),
     "pose_from_truth": (bool, True),
     "advertise_delay_s": (float, 1.5),
+    "bridge_mode": (str, "convert"),
+    "bridge": (dict, {}),
+    "frames_file": (str, ""),
+    "keep_converted": (bool, False),
     "set_pose_service": (str, "/ardrone_ekf/set_pose"),
 }
 
@@ -82,11 +93,13 @@ def read_params():
         raise ValueError("parameter ~results (the output directory) is required")
     if values["rate"] <= 0.0 or values["start"] < 0.0:
         raise ValueError("rate must be > 0 and start >= 0 (got rate %r, start %r)" % (values["rate"], values["start"]))
+    if values["bridge_mode"] not in ("convert", "live"):
+        raise ValueError("parameter ~bridge_mode must be convert or live, got %r" % values["bridge_mode"])
     if values["compression"] not in ("none", "lz4", "bz2"):
         raise ValueError("parameter ~compression must be none, lz4 or bz2")
     ns = rospy.get_name() + "/"
     for key in rospy.get_param_names():
-        if key.startswith(ns) and key[len(ns):] not in PARAMS:
+        if key.startswith(ns) and key[len(ns):].split("/")[0] not in PARAMS:
             rospy.logwarn("bag_player: unknown parameter %s is ignored", key)
     return values
 
@@ -154,6 +167,8 @@ class BagPlayer(object):
         self.summary = {"bag": params["bag"], "outcome": "refused"}
         self.recorder = None
         self.player = None
+        self.play_path = params["bag"]
+        self.converted = None
         self.master = rosgraph.Master(rospy.get_name())
         self.recorder_name = rospy.get_namespace().rstrip("/") + "/" + rospy.get_name().split("/")[-1] + "_recorder"
 
@@ -214,7 +229,7 @@ class BagPlayer(object):
         # message, so that the stack's subscribers are connected and nothing is lost at the start.
         cmd = [found[0], "--clock", "-q", "-d", repr(self.p["advertise_delay_s"]), "-r", repr(self.p["rate"]),
                "-s", repr(self.p["start"]),
-               os.path.abspath(self.p["bag"]), "--topics"] + report["play_topics"] + report["remaps"]
+               os.path.abspath(self.play_path), "--topics"] + report["play_topics"] + report["remaps"]
         rospy.loginfo("bag_player: playing %s (%s format, %.1f s from %.1f s, rate %g)", self.p["bag"],
                       report["format"], max(0.0, report["duration_s"] - self.p["start"]), self.p["start"],
                       self.p["rate"])
@@ -232,6 +247,40 @@ class BagPlayer(object):
             return "play_failed"
         return "played"
 
+    def convert(self, report):
+        """Converts the ardrone_autonomy bag into this suite's topics before playing; returns the
+        converted bag's report, or None (refused, logged) when it cannot be converted."""
+        self.converted = os.path.join(self.results, ".input_suite.bag")
+        rospy.loginfo("bag_player: converting the ardrone_autonomy bag into this suite's topics (%s)",
+                      self.converted)
+        started = time.time()
+        last = [0.0]
+
+        def progress(done, total):
+            if time.time() - last[0] > 5.0:
+                last[0] = time.time()
+                rospy.loginfo("bag_player: converted %d of %d messages", done, total)
+        try:
+            summary = convert_bag(self.p["bag"], self.converted, self.p["bridge"],
+                                  self.p["frames_file"] or None, "none", progress)
+        except ValueError as e:
+            rospy.logerr("bag_player: refused: %s", e)
+            self.summary["errors"] = self.summary.get("errors", []) + [str(e)]
+            return None
+        for problem in summary["dropped"]:
+            rospy.logwarn("bag_player: bridge dropped %s", problem)
+        self.summary["conversion"] = dict(summary, wall_s=round(time.time() - started, 3))
+        rospy.loginfo("bag_player: converted in %.1f s (navdata packets: %s)", time.time() - started,
+                      summary["navdata_packets"])
+        converted = inspect_bag(self.converted, "suite", allow_out_of_order=True)
+        if not converted["ok"]:
+            for e in converted["errors"]:
+                rospy.logerr("bag_player: refused after conversion: %s", e)
+            self.summary["errors"] = self.summary.get("errors", []) + converted["errors"]
+            return None
+        self.play_path = self.converted
+        return converted
+
     def run(self):
         os.makedirs(self.results, exist_ok=True)
         report = inspect_bag(self.p["bag"], self.p["format"], self.p["autonomy_prefix"],
@@ -245,6 +294,12 @@ class BagPlayer(object):
                 rospy.logerr("bag_player: refused: %s", e)
             self.write_summary()
             return False
+        if report["format"] == "ardrone_autonomy" and self.p["bridge_mode"] == "convert":
+            converted = self.convert(report)
+            if converted is None:
+                self.write_summary()
+                return False
+            report = dict(report, play_topics=converted["play_topics"], remaps=[])
         if self.p["mapping"] and not report["has_images"]:
             rospy.logwarn("bag_player: mapping:=true but the bag has no bottom images: no map will be saved")
         outcome = "error"
@@ -252,7 +307,7 @@ class BagPlayer(object):
             self.start_recorder()
             self.wait_for(self.p["ready_topics"], "subscriber")
             if self.p["pose_from_truth"] and report["has_truth"]:
-                truth = first_truth(self.p["bag"], self.p["start"])
+                truth = first_truth(self.play_path, self.p["start"])
                 if truth is not None:
                     ok, message = set_pose_from_truth(self.p["set_pose_service"], truth, self.p["ready_timeout_s"])
                     p = truth.pose.pose.position
@@ -281,6 +336,8 @@ class BagPlayer(object):
         finally:
             self.stop(self.player)
             self.stop(self.recorder)
+        if self.converted and not self.p["keep_converted"] and os.path.exists(self.converted):
+            os.remove(self.converted)
         run_bag = os.path.join(self.results, "run.bag")
         bag_ok, bag_message, counts = bag_state(run_bag)
         self.summary.update({"outcome": outcome, "run_bag_ok": bag_ok, "run_bag": bag_message,

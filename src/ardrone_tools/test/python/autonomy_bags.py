@@ -147,7 +147,8 @@ def bottom_frame(t, calibrated, width=64, height=36):
     img = Image()
     img.header.stamp, img.header.frame_id = stamp, "ardrone_base_bottomcam"
     img.height, img.width, img.encoding, img.step = height, width, "rgb8", width * 3
-    img.data = bytes((i * 7 + int(t * 10)) % 256 for i in range(width * height * 3))
+    row = bytes((i * 7 + int(t * 10)) % 256 for i in range(width * 3))
+    img.data = row * height
     info = CameraInfo()
     info.header = img.header
     info.width, info.height = width, height
@@ -161,7 +162,7 @@ def bottom_frame(t, calibrated, width=64, height=36):
 
 
 def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, calibrated=True, truth_topic=False,
-                       shuffle_stamps=False):
+                       shuffle_stamps=False, image_size=(64, 36)):
     """Writes an ardrone_autonomy bag of the flight: navdata + imu (+ mag) at rate_hz (default:
     15 Hz demo, 200 Hz full), odometry, /tf (its odom -> ardrone_base_link), bottom images at
     20 Hz. truth_topic adds /ground_truth/odometry (the flight, take-off frame, base_link) as a
@@ -186,7 +187,7 @@ def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, ca
         msgs.append((t, "/tf", tf))
     if images:
         for i in range(int(duration_s * 20.0)):
-            for topic, m in bottom_frame(i / 20.0, calibrated):
+            for topic, m in bottom_frame(i / 20.0, calibrated, *image_size):
                 msgs.append((i / 20.0 + 1e-4, topic, m))
     if truth_topic:
         times = [i / 100.0 for i in range(int(duration_s * 100.0))]
