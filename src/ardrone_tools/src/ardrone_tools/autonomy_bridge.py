@@ -187,6 +187,15 @@ def _diagonal(stddev):
     return cov
 
 
+def _quaternion_rpy(roll, pitch, yaw):
+    """(x, y, z, w) of Rz(yaw) Ry(pitch) Rx(roll)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy)
+
+
 def _finite(*values):
     return all(math.isfinite(v) for v in values)
 
@@ -210,8 +219,11 @@ class Bridge(object):
     `convert(topic, msg)` returns a list of (topic, message) pairs; `stats` counts what was
     converted, dropped and why (`problems()` summarises it)."""
 
-    def __init__(self, params=None):
+    def __init__(self, params=None, imu_from_navdata=False):
+        """imu_from_navdata: the bag has no /ardrone/imu; build /ardrone/imu from each navdata
+        message (its attitude and accelerations; no gyro rates in the legacy message)."""
         self.p = check_params(params or {})
+        self.imu_from_navdata = imu_from_navdata
         self.calibration = {}
         for camera in ("bottom", "front"):
             path = self.p[camera + "_calibration"]
@@ -345,7 +357,23 @@ class Bridge(object):
             sonar.max_range = self.p["sonar_max_range_m"]
             sonar.range = out.altitude
             result.append((OUT_SONAR, sonar))
+        if self.imu_from_navdata:
+            result.append((OUT_IMU, self._imu_of_navdata(out, phys)))
         return result
+
+    def _imu_of_navdata(self, nav, phys):
+        imu = Imu()
+        imu.header = nav.header
+        imu.orientation.x, imu.orientation.y, imu.orientation.z, imu.orientation.w = _quaternion_rpy(
+            nav.roll, nav.pitch, nav.yaw)
+        imu.orientation_covariance = _diagonal(self.p["imu_orientation_stddev_rad"])
+        imu.angular_velocity_covariance = [-1.0] + [0.0] * 8
+        if phys:
+            imu.linear_acceleration = nav.linear_acceleration
+            imu.linear_acceleration_covariance = _diagonal(self.p["imu_linear_acceleration_stddev_m_s2"])
+        else:
+            imu.linear_acceleration_covariance = [-1.0] + [0.0] * 8
+        return imu
 
     def _imu(self, m):
         a, w = m.linear_acceleration, m.angular_velocity

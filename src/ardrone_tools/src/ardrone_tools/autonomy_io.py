@@ -40,7 +40,6 @@ def convert_bag(in_path, out_path, params=None, frames_file=None, compression="l
     clear message for a bag it cannot convert; `out_path` is then left untouched."""
     if os.path.abspath(in_path) == os.path.abspath(out_path):
         raise ValueError("the output bag must differ from the input bag")
-    bridge = Bridge(params)
     try:
         inp = rosbag.Bag(in_path, "r")
     except rosbag.ROSBagUnindexedException:
@@ -57,6 +56,8 @@ def convert_bag(in_path, out_path, params=None, frames_file=None, compression="l
             raise ValueError("%s has no %s message: not an ardrone_autonomy bag (topics: %s)" %
                              (in_path, AUTONOMY_NAVDATA, ", ".join("%s [%s]" % kv for kv in sorted(types.items()))))
         ignored = sorted(t for t in types if t not in INPUT_TYPES and t not in DROPPED_TOPICS)
+        # Many bags hold only /ardrone/navdata and the images: the Imu is then built from navdata.
+        bridge = Bridge(params, imu_from_navdata="/ardrone/imu" not in types)
         if os.path.dirname(os.path.abspath(out_path)):
             os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
         total = sum(info.topics[t].message_count for t in types if t in INPUT_TYPES)
@@ -91,6 +92,7 @@ def convert_bag(in_path, out_path, params=None, frames_file=None, compression="l
         "dropped": bridge.problems(),
         "ignored_topics": ignored,
         "navdata_packets": dict(bridge.navdata_modes),
+        "imu_from_navdata": bridge.imu_from_navdata,
     }
 
 
@@ -123,7 +125,7 @@ class LiveBridge(object):
 
     def __init__(self):
         params = {k: v for k, v in (rospy.get_param("~bridge", {}) or {}).items()}
-        self.bridge = Bridge(params)
+        self.bridge = Bridge(params, imu_from_navdata=_read_param("imu_from_navdata", False))
         self.prefix = _read_param("input_prefix", INPUT_PREFIX).rstrip("/")
         frames_file = _read_param("frames_file", "")
         self.classes = {}

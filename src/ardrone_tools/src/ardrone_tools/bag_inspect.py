@@ -28,7 +28,7 @@ SUITE_TYPES = {
     "/ardrone_autonomy/odometry": "nav_msgs/Odometry",
 }
 SUITE_REQUIRED = ("/ardrone/imu", "/ardrone/velocity")
-AUTONOMY_REQUIRED = ("/ardrone/navdata", "/ardrone/imu")
+AUTONOMY_REQUIRED = ("/ardrone/navdata",)
 # Estimates a run recorded; the stack recomputes them, so they are never played back.
 ESTIMATES = ("/ardrone_ekf/odometry", "/ardrone_ekf/surface_height", "/localizer/pose", "/localizer/result",
              "/localizer/matches", "/visual_map/frame_features", "/visual_map/feature_cells")
@@ -118,6 +118,9 @@ def inspect_bag(path, fmt="auto", autonomy_prefix="/ardrone_autonomy/input", all
             r["warnings"].append("not played, the stack recomputes them: %s" % ", ".join(recomputed))
         if left:
             r["warnings"].append("not played, not used by the stack: %s" % ", ".join(left))
+        if r["format"] == "ardrone_autonomy" and "/ardrone/imu" not in types:
+            r["warnings"].append("%s has no /ardrone/imu: the Imu is built from /ardrone/navdata (attitude and "
+                                 "accelerations; no gyro rates, so the EKF lags the onboard yaw in turns)" % path)
         r["has_images"] = r["counts"].get("/ardrone/bottom/image_raw", 0) > 0
         r["has_truth"] = r["counts"].get(TRUTH_TOPIC, 0) > 0
         if not r["has_images"]:

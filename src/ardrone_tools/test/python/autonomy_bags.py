@@ -162,11 +162,12 @@ def bottom_frame(t, calibrated, width=64, height=36):
 
 
 def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, calibrated=True, truth_topic=False,
-                       shuffle_stamps=False, image_size=(64, 36)):
+                       shuffle_stamps=False, image_size=(64, 36), imu=True):
     """Writes an ardrone_autonomy bag of the flight: navdata + imu (+ mag) at rate_hz (default:
     15 Hz demo, 200 Hz full), odometry, /tf (its odom -> ardrone_base_link), bottom images at
     20 Hz. truth_topic adds /ground_truth/odometry (the flight, take-off frame, base_link) as a
-    motion-capture system would give; shuffle_stamps swaps two navdata stamps (out of order)."""
+    motion-capture system would give; shuffle_stamps swaps two navdata stamps (out of order);
+    imu=False leaves /ardrone/imu out (many recordings hold only navdata and images)."""
     rate_hz = rate_hz or (15.0 if mode == "demo" else 200.0)
     cls = navdata_class()
     msgs = []
@@ -174,7 +175,8 @@ def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, ca
     for i in range(n_nav):
         t = i / rate_hz
         for topic, m in autonomy_messages(t, mode, cls, i):
-            msgs.append((t, topic, m))
+            if imu or topic != "/ardrone/imu":
+                msgs.append((t, topic, m))
         odo = Odometry()
         odo.header.stamp, odo.header.frame_id, odo.child_frame_id = genpy.Time.from_sec(T0 + t), "odom", \
             "ardrone_base_link"

@@ -229,3 +229,22 @@ def test_live_decoding_from_the_connection_header():
     raw._connection_header = {"type": "x/Broken", "message_definition": "flaot32 a\n"}
     with pytest.raises(ValueError, match="cannot build x/Broken"):
         decode(raw, classes)
+
+
+@pytest.mark.parametrize("mode", ["demo", "full"])
+def test_imu_built_from_navdata_when_the_bag_has_none(tmp_path, mode):
+    src = ab.write_autonomy_bag(str(tmp_path / "a.bag"), mode, duration_s=1.0, imu=False)
+    summary = convert_bag(src, str(tmp_path / "b.bag"), {}, FRAMES)
+    assert summary["imu_from_navdata"] and "/ardrone/imu" not in summary["messages_in"]
+    _, msgs = read(str(tmp_path / "b.bag"))
+    assert len(msgs["/ardrone/imu"]) == len(msgs["/ardrone/navdata"])
+    for _, m in msgs["/ardrone/imu"]:
+        s = ab.truth(m.header.stamp.to_sec() - ab.T0)
+        assert m.header.frame_id == "base_link"
+        assert wrap(yaw_of(m.orientation) - s["yaw"]) == pytest.approx(0.0, abs=1e-6)
+        assert m.angular_velocity_covariance[0] == -1.0  # the legacy message has no gyro
+        if mode == "full":
+            a = m.linear_acceleration
+            assert (a.x, a.y, a.z) == pytest.approx(s["accel"], abs=1e-4)
+        else:
+            assert m.linear_acceleration_covariance[0] == -1.0
