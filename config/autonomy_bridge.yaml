@@ -24,7 +24,12 @@ bridge:
   gravity_mps2: 9.80665
 
   # ---- Sonar (/ardrone/sonar, sensor_msgs/Range). The legacy Navdata has no raw echo: the range is
-  # altd, the onboard fused altitude (blind to boxes, unlike this suite's driver's raw echo).
+  # made from altd, the onboard fused altitude (blind to boxes, unlike this suite's driver's raw
+  # echo), taken as base_link's height above the floor (as the suite's simulator reports it; 0 when
+  # landed, then no range is published): range = altd / (cos roll cos pitch) + sonar_mount_z_m.
+  # Height of the sonar in base_link (m, <= 0: below), as config/frames.yaml's sonar_link.
+  # Default: -0.03.
+  sonar_mount_z_m: -0.03
   # Highest rate, Hz: the sonar pings at 25 Hz while 200 Hz navdata repeats it. 0 = every navdata
   # message. Default: 25.0.
   sonar_rate_hz: 25.0

@@ -1,17 +1,22 @@
 """The bag round trip: a short simulator flight recorded by sim.launch (its run.bag, the live EKF's
 estimates in it), played back through bag.launch with the EKF; the replayed EKF's error against the
 recorded ground truth must match the live one's within tolerance. When the live run left a map
-(sim.launch with visual_map), the replay rebuilds it and the two texture maps must agree."""
+(sim.launch with visual_map), the replay rebuilds it and the two texture maps must agree. The same
+flight rewritten as ardrone_autonomy would have recorded it goes through bag.launch too."""
 import os
 
+import pytest
 from suite_helpers import DATA, LAUNCH, compare_texture_maps, load_json, roslaunch
+
+import autonomy_bags as ab  # noqa: I100 (found through suite_helpers' path)
 
 from ardrone_tools.bag_check import bag_state
 from ardrone_tools.run_metrics import bag_metrics
 
 
-def test_simulator_run_replayed_through_bag_launch(tmp_path):
-    live_dir, replay_dir = str(tmp_path / "live"), str(tmp_path / "replay")
+@pytest.fixture(scope="module")
+def live_run(tmp_path_factory):
+    live_dir = str(tmp_path_factory.mktemp("live"))
     code, out, wall = roslaunch(os.path.join(LAUNCH, "sim.launch"),
                                 {"flight_file": os.path.join(DATA, "short_leg.yaml"), "speed": "4",
                                  "results": live_dir}, timeout_s=240)
@@ -19,29 +24,59 @@ def test_simulator_run_replayed_through_bag_launch(tmp_path):
     ok, message, counts = bag_state(os.path.join(live_dir, "run.bag"))
     assert ok, message
     assert counts.get("/ardrone/bottom/image_raw", 0) > 100, counts  # what mapping will need
-    live = bag_metrics(os.path.join(live_dir, "run.bag"))["ekf"]
-    mapping = os.path.isfile(os.path.join(live_dir, "map", "texture.yaml"))
+    return live_dir, bag_metrics(os.path.join(live_dir, "run.bag"))["ekf"]
 
+
+def replay(bag, results, mapping):
     code, out, wall = roslaunch(os.path.join(LAUNCH, "bag.launch"),
-                                {"bag": os.path.join(live_dir, "run.bag"), "results": replay_dir, "rate": "2",
+                                {"bag": bag, "results": results, "rate": "2",
                                  "mapping": "true" if mapping else "false"}, timeout_s=240)
     assert code == 0, out[-4000:]
-    summary = load_json(os.path.join(replay_dir, "bag_summary.json"))
-    assert summary["outcome"] == "success" and summary["format"] == "suite", summary
-    replay = load_json(os.path.join(replay_dir, "metrics.json"))["ekf"]
+    summary = load_json(os.path.join(results, "bag_summary.json"))
+    assert summary["outcome"] == "success", summary
+    return summary, load_json(os.path.join(results, "metrics.json"))
+
+
+def assert_same_errors(live, replayed):
     # Same inputs, same filter: the replay's error is the live run's. Not bit for bit: the live
-    # EKF saw the messages as they came (its odometry recorded at a loaded machine's pace).
-    print("live", live, "replay", replay)
-    # The replay covers the flight (its first and last messages may be lost on a loaded machine).
-    assert replay["duration_s"] > 0.75 * live["duration_s"]
+    # EKF saw the messages as they came (its odometry recorded at a loaded machine's pace). The
+    # replay covers the flight (its first and last messages may be lost on a loaded machine).
+    print("live", live, "replay", replayed)
+    assert replayed["duration_s"] > 0.75 * live["duration_s"]
     for key in ("xy_m_rms", "z_m_rms"):
-        assert abs(replay[key] - live[key]) <= 0.25 * live[key] + 0.01, (key, live[key], replay[key])
-    assert abs(replay["yaw_rad_rms"] - live["yaw_rad_rms"]) <= 0.25 * live["yaw_rad_rms"] + 0.005
+        assert abs(replayed[key] - live[key]) <= 0.25 * live[key] + 0.01, (key, live[key], replayed[key])
+    assert abs(replayed["yaw_rad_rms"] - live["yaw_rad_rms"]) <= 0.25 * live["yaw_rad_rms"] + 0.005
     # Sanity: dead reckoning over a 4 m flight drifts centimetres, not metres.
-    assert replay["xy_m_rms"] < 0.15
+    assert replayed["xy_m_rms"] < 0.15
+
+
+def assert_same_map(live_dir, replay_dir):
+    alike = compare_texture_maps(os.path.join(live_dir, "map"), os.path.join(replay_dir, "map"))
+    print("maps", alike)
+    # Measured on the integrated stack: IoU 0.95-0.97, shift 0.5-1.0 px, NCC 0.80-0.85.
+    assert alike["same_grid"], alike
+    assert alike["iou"] > 0.85 and alike["shift_px"] < 2.0 and alike["ncc_blur4"] > 0.65, alike
+
+
+def test_simulator_run_replayed_through_bag_launch(live_run, tmp_path):
+    live_dir, live = live_run
+    mapping = os.path.isfile(os.path.join(live_dir, "map", "texture.yaml"))
+    summary, metrics = replay(os.path.join(live_dir, "run.bag"), str(tmp_path), mapping)
+    assert summary["format"] == "suite"
+    assert_same_errors(live, metrics["ekf"])
     if mapping:
-        alike = compare_texture_maps(os.path.join(live_dir, "map"), os.path.join(replay_dir, "map"))
-        print("maps", alike)
-        # Measured on the integrated stack: IoU 0.95, shift 0.5 px, NCC 0.80.
-        assert alike["same_grid"], alike
-        assert alike["iou"] > 0.85 and alike["shift_px"] < 2.0 and alike["ncc_blur4"] > 0.65, alike
+        assert_same_map(live_dir, str(tmp_path))
+
+
+def test_the_same_flight_as_an_ardrone_autonomy_bag(live_run, tmp_path):
+    """The simulator's flight as ardrone_autonomy would have recorded it (its units, signs, frames
+    and the fused altitude for the sonar): converted back by the bridge, the EKF's error is the
+    suite bag's."""
+    live_dir, live = live_run
+    bag = ab.autonomy_from_suite(os.path.join(live_dir, "run.bag"), str(tmp_path / "autonomy.bag"))
+    mapping = os.path.isfile(os.path.join(live_dir, "map", "texture.yaml"))
+    summary, metrics = replay(bag, str(tmp_path / "res"), mapping)
+    assert summary["format"] == "ardrone_autonomy" and summary["conversion"]["dropped"] == []
+    assert_same_errors(live, metrics["ekf"])
+    if mapping:
+        assert_same_map(live_dir, str(tmp_path / "res"))

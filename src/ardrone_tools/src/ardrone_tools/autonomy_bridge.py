@@ -99,6 +99,7 @@ DEFAULTS = {
     "sonar_field_of_view_rad": 0.45,
     "sonar_min_range_m": 0.2,
     "sonar_max_range_m": 6.0,
+    "sonar_mount_z_m": -0.03,
     "imu_orientation_stddev_rad": [0.01, 0.01, 0.1],
     "imu_angular_velocity_stddev_rad_s": [0.01, 0.01, 0.01],
     "imu_linear_acceleration_stddev_m_s2": [0.5, 0.5, 0.5],
@@ -128,6 +129,8 @@ def check_params(params):
         elif not isinstance(value, str):
             raise ValueError("bridge parameter %s must be a string, got %r" % (key, value))
         out[key] = value
+    if out["sonar_mount_z_m"] > 0.0:
+        raise ValueError("bridge parameter sonar_mount_z_m must be <= 0 (the sonar looks down from below base_link)")
     for key in ("altd_unit_m", "gravity_mps2", "sonar_field_of_view_rad", "sonar_max_range_m"):
         if out[key] <= 0.0:
             raise ValueError("bridge parameter %s must be > 0, got %r" % (key, out[key]))
@@ -345,8 +348,13 @@ class Bridge(object):
 
         # The legacy message has no raw echo, only the fused altitude (blind to boxes); at most
         # sonar_rate_hz of it, so that one 25 Hz echo repeated in 200 Hz packets counts once.
+        # altd is taken as base_link's height above the floor (0 when landed: then no range), as
+        # the suite's simulator reports it; the range is what a sonar at sonar_mount_z_m below
+        # base_link, beam along the body's -z, would measure: altd / (cos roll cos pitch) + mount.
         min_period = 1.0 / self.p["sonar_rate_hz"] if self.p["sonar_rate_hz"] > 0.0 else 0.0
-        if self.last_sonar_stamp is None or (stamp - self.last_sonar_stamp).to_sec() >= min_period - 1e-6:
+        tilt_cos = math.cos(out.roll) * math.cos(out.pitch)
+        if out.altitude > 0.0 and tilt_cos > 0.1 and (
+                self.last_sonar_stamp is None or (stamp - self.last_sonar_stamp).to_sec() >= min_period - 1e-6):
             self.last_sonar_stamp = stamp
             sonar = Range()
             sonar.header.stamp = stamp
@@ -355,7 +363,7 @@ class Bridge(object):
             sonar.field_of_view = self.p["sonar_field_of_view_rad"]
             sonar.min_range = self.p["sonar_min_range_m"]
             sonar.max_range = self.p["sonar_max_range_m"]
-            sonar.range = out.altitude
+            sonar.range = out.altitude / tilt_cos + self.p["sonar_mount_z_m"]
             result.append((OUT_SONAR, sonar))
         if self.imu_from_navdata:
             result.append((OUT_IMU, self._imu_of_navdata(out, phys)))

@@ -197,8 +197,8 @@ def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, ca
             s = truth(t)
             gt = Odometry()
             gt.header.stamp, gt.header.frame_id, gt.child_frame_id = genpy.Time.from_sec(T0 + t), "map", "base_link"
-            gt.pose.pose.position.x, gt.pose.pose.position.y, gt.pose.pose.position.z = x, y, \
-                s["altitude"] + 0.03
+            # altd is base_link's height above the floor (the suite's simulator's convention).
+            gt.pose.pose.position.x, gt.pose.pose.position.y, gt.pose.pose.position.z = x, y, s["altitude"]
             q = _quaternion_rpy(s["roll"], s["pitch"], s["yaw"])
             (gt.pose.pose.orientation.x, gt.pose.pose.orientation.y, gt.pose.pose.orientation.z,
              gt.pose.pose.orientation.w) = q
@@ -212,3 +212,52 @@ def write_autonomy_bag(path, mode, duration_s=4.0, rate_hz=None, images=True, ca
         for t, topic, m in msgs:
             bag.write(topic, m, genpy.Time.from_sec(T0 + t))
     return path
+
+
+def autonomy_from_suite(in_path, out_path):
+    """Rewrites a bag of this suite (a simulator run.bag) as ardrone_autonomy would have recorded
+    the same flight: its legacy Navdata (degrees, mm, mm/s, g, REP-103 signs as ardrone_autonomy
+    publishes them), its Imu (9.8 per g, zero covariances), the normalised magnetometer in the
+    drone's axes, its frame names, no /ardrone/velocity, /ardrone/sonar or /tf_static; the truth
+    and the commands kept. The inverse of the bridge, written from ardrone_autonomy's formulas."""
+    cls = navdata_class()
+    deg = 180.0 / math.pi
+    with rosbag.Bag(in_path) as inp, rosbag.Bag(out_path, "w") as out:
+        for topic, m, t in inp.read_messages():
+            if topic == "/ardrone/navdata":
+                n = cls()
+                n.header.seq, n.header.stamp, n.header.frame_id = m.header.seq, m.header.stamp, "ardrone_base_link"
+                n.batteryPercent, n.state = m.battery_percent, m.ctrl_state_major
+                n.rotX, n.rotY, n.rotZ = m.roll * deg, m.pitch * deg, m.yaw * deg
+                n.altd = int(round(m.altitude * 1000.0))
+                n.vx, n.vy, n.vz = m.velocity.x * 1000.0, m.velocity.y * 1000.0, m.velocity.z * 1000.0
+                a = m.linear_acceleration
+                n.ax, n.ay, n.az = a.x / 9.80665, a.y / 9.80665, a.z / 9.80665
+                n.tm = m.drone_time * 1e6
+                n.motor1, n.motor2, n.motor3, n.motor4 = m.motor_pwm
+                n.magX, n.magY, n.magZ = m.magnetometer_raw
+                n.pressure, n.temp = int(m.pressure), int(round(m.temperature * 10.0))
+                out.write(topic, n, t)
+            elif topic == "/ardrone/imu":
+                m.header.frame_id = "ardrone_base_link"
+                s = G_AUTONOMY / 9.80665
+                a = m.linear_acceleration
+                a.x, a.y, a.z = a.x * s, a.y * s, a.z * s
+                m.orientation_covariance = [0.0] * 9
+                m.angular_velocity_covariance = [0.0] * 9
+                m.linear_acceleration_covariance = [0.0] * 9
+                out.write(topic, m, t)
+            elif topic == "/ardrone/mag":
+                f = m.magnetic_field
+                norm = math.sqrt(f.x * f.x + f.y * f.y + f.z * f.z)
+                if norm > 0.0:
+                    v = Vector3Stamped()
+                    v.header.stamp, v.header.frame_id = m.header.stamp, "ardrone_base_link"
+                    v.vector.x, v.vector.y, v.vector.z = f.x / norm, -f.y / norm, -f.z / norm
+                    out.write(topic, v, t)
+            elif topic in ("/ardrone/bottom/image_raw", "/ardrone/bottom/camera_info"):
+                m.header.frame_id = "ardrone_base_bottomcam"
+                out.write(topic, m, t)
+            elif topic in ("/ground_truth/odometry", "/cmd_vel", "/ardrone/takeoff", "/ardrone/land"):
+                out.write(topic, m, t)
+    return out_path

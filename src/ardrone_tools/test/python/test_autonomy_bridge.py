@@ -12,7 +12,7 @@ import rosbag
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import autonomy_bags as ab  # noqa: E402
 
-from ardrone_tools.autonomy_bridge import Bridge, check_params  # noqa: E402
+from ardrone_tools.autonomy_bridge import OUT_SONAR, Bridge, check_params  # noqa: E402
 from ardrone_tools.autonomy_io import convert_bag, decode  # noqa: E402
 
 SUITE = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", ".."))
@@ -134,7 +134,10 @@ def test_sonar_is_altd_at_most_25_hz(converted):
     rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
     assert rate == pytest.approx(15.0 if mode == "demo" else 25.0, rel=0.05)
     for _, m in sonar:
-        assert m.range == pytest.approx(ab.truth(m.header.stamp.to_sec() - ab.T0)["altitude"], abs=6e-4)
+        s = ab.truth(m.header.stamp.to_sec() - ab.T0)
+        # What a sonar 3 cm below base_link measures along the tilted beam (altd = base height).
+        expected = s["altitude"] / (math.cos(s["roll"]) * math.cos(s["pitch"])) - 0.03
+        assert m.range == pytest.approx(expected, abs=6e-4)
         assert m.radiation_type == m.ULTRASOUND and m.min_range < m.range < m.max_range
 
 
@@ -180,7 +183,10 @@ def test_altd_unit_is_a_parameter():
     n.altd = 80  # a bag whose altd is in cm, as the .msg comment claims
     out = dict(Bridge({"altd_unit_m": 0.01}).convert("/ardrone/navdata", n))
     assert out["/ardrone/navdata"].altitude == pytest.approx(0.8)
-    assert out["/ardrone/sonar"].range == pytest.approx(0.8)
+    tilt_cos = math.cos(out["/ardrone/navdata"].roll) * math.cos(out["/ardrone/navdata"].pitch)
+    assert out["/ardrone/sonar"].range == pytest.approx(0.8 / tilt_cos - 0.03)
+    n.altd = 0  # landed: ardrone_autonomy reports 0, no echo to publish
+    assert OUT_SONAR not in dict(Bridge().convert("/ardrone/navdata", n))
 
 
 def test_refuses_what_it_cannot_convert_and_writes_nothing(tmp_path):
