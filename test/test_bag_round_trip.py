@@ -1,6 +1,8 @@
 """The bag round trip: a short simulator flight recorded by sim.launch (its run.bag, the live EKF's
 estimates in it), played back through bag.launch with the EKF; the replayed EKF's error against the
-recorded ground truth must match the live one's within tolerance. When the live run left a map
+recorded ground truth must match the live one's within tolerance. Both dead-reckon
+(localization:=false): with the localizer in the loop the fixes depend on which frames a loaded
+machine gets through in time, live and in the replay alike, so the two runs would differ. When the live run left a map
 (sim.launch with visual_map), the replay rebuilds it and the two texture maps must agree. The same
 flight rewritten as ardrone_autonomy would have recorded it goes through bag.launch too."""
 import os
@@ -19,7 +21,7 @@ def live_run(tmp_path_factory):
     live_dir = str(tmp_path_factory.mktemp("live"))
     code, out, wall = roslaunch(os.path.join(LAUNCH, "sim.launch"),
                                 {"flight_file": os.path.join(DATA, "short_leg.yaml"), "speed": "4",
-                                 "results": live_dir}, timeout_s=240)
+                                 "localization": "false", "results": live_dir}, timeout_s=240)
     assert code == 0, out[-4000:]
     ok, message, counts = bag_state(os.path.join(live_dir, "run.bag"))
     assert ok, message
@@ -29,7 +31,7 @@ def live_run(tmp_path_factory):
 
 def replay(bag, results, mapping):
     code, out, wall = roslaunch(os.path.join(LAUNCH, "bag.launch"),
-                                {"bag": bag, "results": results, "rate": "2",
+                                {"bag": bag, "results": results, "rate": "2", "localization": "false",
                                  "mapping": "true" if mapping else "false"}, timeout_s=240)
     assert code == 0, out[-4000:]
     summary = load_json(os.path.join(results, "bag_summary.json"))

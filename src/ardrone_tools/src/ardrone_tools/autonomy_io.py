@@ -9,10 +9,12 @@
   converts, and publishes the suite's topics plus the sensor mounts on /tf_static.
 """
 import os
+import threading
 
 import genpy
 import genpy.dynamic
 import rosbag
+import roslib.message
 import rospy
 
 from tf2_msgs.msg import TFMessage
@@ -96,18 +98,29 @@ def convert_bag(in_path, out_path, params=None, frames_file=None, compression="l
     }
 
 
+_GENERATE_LOCK = threading.Lock()
+
+
 def decode(raw, classes):
-    """The message in a rospy.AnyMsg, deserialized with a class built from the type and definition
-    in its connection header (cached in `classes`); raises ValueError when it cannot be."""
+    """The message in a rospy.AnyMsg, deserialized with the installed class of its type when its
+    MD5 matches the connection header's, else with a class built from the definition in the header
+    (ardrone_autonomy's types); classes are cached in `classes`. Raises ValueError when it cannot
+    be decoded. Thread-safe: rospy calls each subscription's callback from its own thread, and
+    genpy.dynamic's class generation must not run twice at once."""
     header = getattr(raw, "_connection_header", None) or {}
     msg_type, definition = header.get("type"), header.get("message_definition")
     if not msg_type or definition is None:
         raise ValueError("no type or message definition in the connection header")
-    if msg_type not in classes:
-        try:
-            classes[msg_type] = genpy.dynamic.generate_dynamic(msg_type, definition)[msg_type]
-        except Exception as e:  # genmsg raises several unrelated types on a bad definition
-            classes[msg_type] = "cannot build %s from its definition: %s" % (msg_type, e)
+    with _GENERATE_LOCK:
+        if msg_type not in classes:
+            installed = roslib.message.get_message_class(msg_type)
+            if installed is not None and installed._md5sum == header.get("md5sum"):
+                classes[msg_type] = installed
+            else:
+                try:
+                    classes[msg_type] = genpy.dynamic.generate_dynamic(msg_type, definition)[msg_type]
+                except Exception as e:  # genmsg raises several unrelated types on a bad definition
+                    classes[msg_type] = "cannot build %s from its definition: %s" % (msg_type, e)
     if isinstance(classes[msg_type], str):
         raise ValueError(classes[msg_type])
     try:
