@@ -40,6 +40,7 @@ import os
 import shutil
 import signal
 import subprocess
+import threading
 import time
 
 import genpy
@@ -48,6 +49,7 @@ import rosgraph
 import rospy
 import rosservice
 from ardrone_msgs.srv import SetPose, SetPoseRequest
+from rosgraph_msgs.msg import Clock
 from roslib.packages import find_node
 
 from ardrone_tools.autonomy_io import convert_bag
@@ -104,9 +106,10 @@ def read_params():
     return values
 
 
-def save_map(service, directory, timeout_s=5.0):
+def save_map(service, directory, timeout_s=5.0, call_timeout_s=120.0):
     """Calls the map save service with `directory`; returns (ok, message), ok None when the
-    service does not exist (no mapping node runs)."""
+    service does not exist (no mapping node runs). A call that has not returned after
+    call_timeout_s (wall) counts as failed."""
     try:
         rospy.wait_for_service(service, timeout=timeout_s)
         cls = rosservice.get_service_class_by_name(service)
@@ -117,10 +120,21 @@ def save_map(service, directory, timeout_s=5.0):
     if len(strings) != 1:
         return False, "%s's request has %d string fields; expected one (the directory)" % (service, len(strings))
     setattr(req, strings[0], directory)
-    try:
-        resp = rospy.ServiceProxy(service, cls)(req)
-    except rospy.ServiceException as e:
-        return False, "%s failed: %s" % (service, e)
+    result = {}
+
+    def call():
+        try:
+            result["resp"] = rospy.ServiceProxy(service, cls)(req)
+        except (rospy.ServiceException, rospy.ROSInterruptException) as e:
+            result["error"] = e
+    caller = threading.Thread(target=call, daemon=True)
+    caller.start()
+    caller.join(call_timeout_s)
+    if caller.is_alive():
+        return False, "%s did not answer within %.0f s" % (service, call_timeout_s)
+    if "error" in result:
+        return False, "%s failed: %s" % (service, result["error"])
+    resp = result["resp"]
     ok = getattr(resp, "success", True)
     return bool(ok), getattr(resp, "message", "") or ("saved" if ok else "refused")
 
@@ -158,6 +172,31 @@ def set_pose_from_truth(service, truth, timeout_s):
     except (rospy.ROSException, rospy.ServiceException) as e:
         return False, "%s: %s" % (service, e)
     return resp.success, resp.message
+
+
+class ClockKeeper(object):
+    """Keeps /clock running at wall rate after rosbag play has ended, so that nodes waiting on
+    timeouts in simulated time (a tf lookup with a timeout, a timer) finish their work and serve
+    the map save instead of waiting for a clock that stopped with the bag."""
+
+    def __init__(self):
+        self.stop = threading.Event()
+        self.pub = rospy.Publisher("/clock", Clock, queue_size=10)
+        self.thread = threading.Thread(target=self.run, daemon=True)
+
+    def run(self):
+        start_sim, start_wall = rospy.get_rostime(), time.time()
+        while not self.stop.is_set():
+            self.pub.publish(Clock(clock=start_sim + rospy.Duration.from_sec(time.time() - start_wall)))
+            self.stop.wait(0.01)
+
+    def __enter__(self):
+        self.thread.start()
+        return self
+
+    def __exit__(self, *_):
+        self.stop.set()
+        self.thread.join(1.0)
 
 
 class BagPlayer(object):
@@ -281,6 +320,26 @@ class BagPlayer(object):
         self.play_path = self.converted
         return converted
 
+    def finish(self, report):
+        """After a complete playback: lets the stack finish, saves the map; returns the outcome."""
+        time.sleep(self.p["linger_s"])
+        outcome = "success"
+        if self.p["mapping"] and report["has_images"]:
+            partial = os.path.join(self.results, ".map.partial")
+            if os.path.exists(partial):
+                shutil.rmtree(partial)
+            ok, message = save_map(self.p["save_service"], partial)
+            if ok is None:
+                rospy.logwarn("bag_player: no map saved: %s", message)
+            elif ok and os.path.isdir(partial):
+                publish_map(partial, os.path.join(self.results, "map"))
+                rospy.loginfo("bag_player: map saved to %s", os.path.join(self.results, "map"))
+            else:
+                outcome = "map_not_saved"
+                rospy.logerr("bag_player: the map was not saved: %s", message)
+                shutil.rmtree(partial, ignore_errors=True)
+        return outcome
+
     def run(self):
         os.makedirs(self.results, exist_ok=True)
         report = inspect_bag(self.p["bag"], self.p["format"], self.p["autonomy_prefix"],
@@ -315,22 +374,8 @@ class BagPlayer(object):
                         "bag_player: EKF start pose from ground truth (%.3f, %.3f, %.3f): %s", p.x, p.y, p.z, message)
             outcome = self.play(report)
             if outcome == "played":
-                time.sleep(self.p["linger_s"])
-                outcome = "success"
-                if self.p["mapping"] and report["has_images"]:
-                    partial = os.path.join(self.results, ".map.partial")
-                    if os.path.exists(partial):
-                        shutil.rmtree(partial)
-                    ok, message = save_map(self.p["save_service"], partial)
-                    if ok is None:
-                        rospy.logwarn("bag_player: no map saved: %s", message)
-                    elif ok and os.path.isdir(partial):
-                        publish_map(partial, os.path.join(self.results, "map"))
-                        rospy.loginfo("bag_player: map saved to %s", os.path.join(self.results, "map"))
-                    else:
-                        outcome = "map_not_saved"
-                        rospy.logerr("bag_player: the map was not saved: %s", message)
-                        shutil.rmtree(partial, ignore_errors=True)
+                with ClockKeeper():
+                    outcome = self.finish(report)
         except (RuntimeError, OSError) as e:
             rospy.logerr("bag_player: %s", e)
         finally:
