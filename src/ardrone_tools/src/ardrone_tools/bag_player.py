@@ -35,6 +35,9 @@ Private parameters (all checked; unknown ones are warned about):
   ~bridge (dict)           the bridge's parameters (config/autonomy_bridge.yaml's `bridge`)
   ~frames_file (str)       sensor mounts written to the converted bag's /tf_static
   ~keep_converted (bool)   keep RESULTS/.input_suite.bag after the run
+  ~rate_control_topic (str) rosbag play waits whenever this topic (the EKF's output) lags the bag by
+                           more than ~rate_control_max_delay_s: a loaded machine slows the replay
+                           down instead of dropping the stack's input ('' = no such control)
 """
 import os
 import shutil
@@ -78,6 +81,8 @@ PARAMS = {
     "bridge": (dict, {}),
     "frames_file": (str, ""),
     "keep_converted": (bool, False),
+    "rate_control_topic": (str, ""),
+    "rate_control_max_delay_s": (float, 0.5),
     "set_pose_service": (str, "/ardrone_ekf/set_pose"),
 }
 
@@ -267,8 +272,11 @@ class BagPlayer(object):
         # -d: rosbag play advertises every topic, then waits this long (wall) before the first
         # message, so that the stack's subscribers are connected and nothing is lost at the start.
         cmd = [found[0], "--clock", "-q", "-d", repr(self.p["advertise_delay_s"]), "-r", repr(self.p["rate"]),
-               "-s", repr(self.p["start"]),
-               os.path.abspath(self.play_path), "--topics"] + report["play_topics"] + report["remaps"]
+               "-s", repr(self.p["start"])]
+        if self.p["rate_control_topic"]:
+            cmd += ["--rate-control-topic", self.p["rate_control_topic"],
+                    "--rate-control-max-delay", repr(self.p["rate_control_max_delay_s"])]
+        cmd += [os.path.abspath(self.play_path), "--topics"] + report["play_topics"] + report["remaps"]
         rospy.loginfo("bag_player: playing %s (%s format, %.1f s from %.1f s, rate %g)", self.p["bag"],
                       report["format"], max(0.0, report["duration_s"] - self.p["start"]), self.p["start"],
                       self.p["rate"])
