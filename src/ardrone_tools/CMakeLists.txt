@@ -46,6 +46,7 @@ target_compile_definitions(motion_validation PRIVATE
   ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
 catkin_install_python(PROGRAMS scripts/map_accuracy scripts/run_supervisor scripts/validate_motion_model
+  scripts/bag_player scripts/autonomy_bridge scripts/convert_autonomy_bag scripts/run_metrics scripts/bench_autonomy_bridge
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 # Dead reckoning of a flight with the EKF core on the simulator core, per-round consistency table.
@@ -85,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
   # on a free port), and roslaunch's file check of the suite-level launch files (the
   # roslaunch_add_file_check macro only takes files inside a package; launch/ is not). They need
   # this workspace's devel space, which run_tests provides.
-  foreach(py_test validate_motion_model supervisor launch_files map_accuracy)
+  foreach(py_test validate_motion_model supervisor launch_files map_accuracy autonomy_bridge bag_tools)
     catkin_run_tests_target(pytest test_${py_test} pytest-test_${py_test}.xml
       COMMAND "/usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test/python/test_${py_test}.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_${py_test}.xml"
       DEPENDENCIES motion_validation)
