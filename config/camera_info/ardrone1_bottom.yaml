@@ -1,8 +1,8 @@
 # AR.Drone 1.0 bottom camera, 176x144 (QCIF). No published calibration exists here: a pinhole
 # estimate from the 64 deg field of view Dijkshoorn & Visser (2011) give for this camera, read as
 # horizontal: f = 88 / tan(32 deg) = 140.8 px, principal point at the centre, no distortion.
-# Calibrate your own. (AR.Drone 1.0 video is not decoded by this driver: this file serves bags
-# and the simulator.)
+# Calibrate your own. Used by the driver for the decoded 1.0 bottom images (channel 1), by bags
+# and by the simulator.
 image_width: 176
 image_height: 144
 camera_name: ardrone_bottom

@@ -1,8 +1,8 @@
 # AR.Drone 1.0 front camera, 320x240 (QVGA) stream. No published calibration exists here: a pinhole
 # estimate from the 1.x developer guide's "90 degrees angle lens", read as a 90 deg diagonal FOV:
 # f = (diagonal 400 px / 2) / tan(45 deg) = 200 px, principal point at the centre, no distortion.
-# Good enough to start with; calibrate your own. (AR.Drone 1.0 video is not decoded by this driver:
-# this file serves bags and the simulator.)
+# Good enough to start with; calibrate your own. Used by the driver for the decoded 1.0 front images
+# (channel 0), by bags and by the simulator.
 image_width: 320
 image_height: 240
 camera_name: ardrone_front
