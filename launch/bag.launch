@@ -87,8 +87,6 @@
     <rosparam command="load" file="$(arg bridge_config)"/>
     <param if="$(eval bottom_calibration != '')" name="bridge/bottom_calibration" value="$(arg bottom_calibration)"/>
     <param name="frames_file" value="$(dirname)/../config/frames.yaml"/>
-    <!-- Playback waits for the EKF when it falls behind (a loaded machine), instead of flooding it. -->
-    <param if="$(arg ekf)" name="rate_control_topic" value="/ardrone_ekf/odometry"/>
     <!-- Play once the EKF (and the live bridge) listen. -->
     <rosparam param="ready_topics" subst_value="true">$(eval '[' + ', '.join((['/ardrone/imu', '/ardrone/velocity'] if ekf else []) + (['/ardrone_autonomy/input/ardrone/navdata'] if bridge == 'live' else [])) + ']')</rosparam>
     <!-- Truth (played from the bag) and every estimate the stack makes. -->
