@@ -111,3 +111,7 @@ image_topic: /ardrone/bottom/image_raw
 marker_z_m: 0.01
 # Diagnostics warn when no frame or no fix came for this long (s). Default: 2.0.
 stale_after_s: 2.0
+# A frame whose result is published more than this after the frame's stamp (simulated or wall time, as
+# the node runs) counts as late (frames_late in diagnostics and run_summary.json): the EKF keeps
+# history_length_s of history (config/ekf.yaml), so it cannot fuse it. Default: 2.0.
+late_after_s: 2.0

@@ -19,6 +19,7 @@
   <depend>visual_map</depend>
 
   <exec_depend>catkin</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rosgraph</exec_depend>

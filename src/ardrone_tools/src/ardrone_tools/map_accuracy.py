@@ -120,9 +120,9 @@ def evaluate(map_dir, world_file):
         if name == "E":
             continue
         hit = locate(map_img, world, name)
-        found[name] = None if hit is None else {"x": hit[0][0], "y": hit[0][1], "score": hit[1],
-                                                 "true_x": world.landmarks[name][0],
-                                                 "true_y": world.landmarks[name][1]}
+        found[name] = None if hit is None else {
+            "x": hit[0][0], "y": hit[0][1], "score": hit[1],
+            "true_x": world.landmarks[name][0], "true_y": world.landmarks[name][1]}
     if "E" in world.landmarks:
         found["E"] = found.get("A")
     rows = []

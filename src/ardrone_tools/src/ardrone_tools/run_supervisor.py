@@ -16,6 +16,14 @@ Private parameters (all checked; unknown ones are warned about):
   ~timeout_s (float)      wall seconds for the whole run, 0 = no limit
   ~ready_timeout_s (float) wall seconds to wait for the recorder before starting anyway
   ~summary (str)          JSON file for the run summary ('' = none)
+  ~diagnostics_topic (str) diagnostic_msgs/DiagnosticArray: every status carrying the pipeline's
+                          keys frames_dropped / frames_late (the feature extractor, the mapper, the
+                          localizer) goes into the summary's "pipeline" section ('' = none)
+
+The summary's "pipeline" section: per node the last frames_dropped and frames_late it reported,
+frames_dropped = the largest count of camera frames any node never received, frames_late = the sum,
+and clean = both are 0. Figures of a run that is not clean depend on how loaded the machine was;
+the experiment tools (localizer's round_errors, localization_experiment) mark or refuse them.
 """
 import json
 import os
@@ -25,6 +33,7 @@ import time
 
 import rosgraph
 import rospy
+from diagnostic_msgs.msg import DiagnosticArray
 from roslib.packages import find_node
 from std_msgs.msg import Bool, Empty, String
 
@@ -44,7 +53,18 @@ PARAMS = {
     "timeout_s": (float, 0.0),
     "ready_timeout_s": (float, 30.0),
     "summary": (str, ""),
+    "diagnostics_topic": (str, "/diagnostics"),
 }
+
+PIPELINE_KEYS = ("frames_dropped", "frames_late")
+
+
+def pipeline_section(reports):
+    """The summary's pipeline section from {status name: {key: int}} (see the module's doc)."""
+    dropped = max([r.get("frames_dropped", 0) for r in reports.values()] or [0])
+    late = sum(r.get("frames_late", 0) for r in reports.values())
+    return {"nodes": reports, "frames_dropped": dropped, "frames_late": late,
+            "clean": dropped == 0 and late == 0, "reporting_nodes": len(reports)}
 
 
 def read_params():
@@ -87,6 +107,9 @@ class RunSupervisor(object):
         self.start_pub = rospy.Publisher(self.p["start_topic"], Empty, queue_size=1, latch=True)
         rospy.Subscriber(self.p["done_topic"], Bool, self.on_done, queue_size=1)
         rospy.Subscriber(self.p["status_topic"], String, self.on_status, queue_size=10)
+        self.pipeline = {}
+        if self.p["diagnostics_topic"]:
+            rospy.Subscriber(self.p["diagnostics_topic"], DiagnosticArray, self.on_diagnostics, queue_size=20)
         self.master = rosgraph.Master(rospy.get_name())
 
     def on_done(self, msg):
@@ -96,6 +119,19 @@ class RunSupervisor(object):
 
     def on_status(self, msg):
         self.status = msg.data
+
+    def on_diagnostics(self, msg):
+        for status in msg.status:
+            values = {}
+            for kv in status.values:
+                if kv.key in PIPELINE_KEYS:
+                    try:
+                        values[kv.key] = int(float(kv.value))
+                    except ValueError:
+                        rospy.logwarn_throttle(10.0, "run_supervisor: %s reports %s = %r, not a count",
+                                               status.name, kv.key, kv.value)
+            if values:
+                self.pipeline[status.name] = values
 
     def start_recorder(self):
         bag = self.p["bag"]
@@ -173,7 +209,12 @@ class RunSupervisor(object):
             "bag_ok": bag_ok,
             "bag_message": bag_message,
             "message_counts": counts,
+            "pipeline": pipeline_section(dict(self.pipeline)),
         }
+        if not summary["pipeline"]["clean"]:
+            rospy.logwarn("run_supervisor: the pipeline dropped %d and was late on %d frames: this run's figures "
+                          "depend on the machine's load", summary["pipeline"]["frames_dropped"],
+                          summary["pipeline"]["frames_late"])
         if self.p["summary"]:
             os.makedirs(os.path.dirname(os.path.abspath(self.p["summary"])), exist_ok=True)
             tmp = self.p["summary"] + ".tmp"

@@ -38,6 +38,10 @@ def test_launch_ends_by_itself_with_a_complete_bag(tmp_path):
     assert summary["outcome"] == "success"
     assert summary["bag_ok"] is True
     assert summary["autopilot_status"] == "done: fake flight"
+    pipeline = summary["pipeline"]
+    assert pipeline["nodes"] == {"fake_extractor: pipeline": {"frames_dropped": 3, "frames_late": 1}}
+    assert pipeline["frames_dropped"] == 3 and pipeline["frames_late"] == 1
+    assert pipeline["clean"] is False
 
 
 def test_bag_state_reports_missing_and_active_bags(tmp_path):

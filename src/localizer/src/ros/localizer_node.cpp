@@ -215,6 +215,11 @@ void LocalizerNode::featuresCallback(const ardrone_msgs::FrameFeatures::ConstPtr
 {
   const ros::WallTime t0 = ros::WallTime::now();
   std::lock_guard<std::mutex> lock(mutex_);
+  if (frames_ > 0 && msg->header.seq > last_seq_ + 1)
+  {
+    frames_dropped_ += msg->header.seq - last_seq_ - 1;
+  }
+  last_seq_ = msg->header.seq;
   ++frames_;
   last_frame_ = ros::Time::now();
   LocalizationOutcome out;
@@ -299,6 +304,10 @@ void LocalizerNode::featuresCallback(const ardrone_msgs::FrameFeatures::ConstPtr
 void LocalizerNode::publishResult(const LocalizationOutcome& out, const ros::Time& stamp)
 {
   const double latency = (ros::Time::now() - stamp).toSec();
+  if (latency > config_.node.late_after_s)
+  {
+    ++frames_late_;
+  }
   result_pub_.publish(toResultMsg(out, config_.core.mode, stamp, config_.node.map_frame, latency));
 }
 
@@ -385,6 +394,8 @@ void LocalizerNode::report(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("lost spells", lost_spells_);
   stat.add("failed frames in a row", localizer_->consecutiveFailures());
   stat.add("frames refused (bad input)", refused_);
+  stat.add("frames_dropped", frames_dropped_);
+  stat.add("frames_late", frames_late_);
   stat.add("cell messages refused", cell_messages_refused_);
   stat.add("map cells", map_.size());
   stat.add("last status", last_status_);

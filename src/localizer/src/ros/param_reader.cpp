@@ -18,6 +18,7 @@ void declareParams(ardrone_common::ParamSchema& s, NodeParams& p)
   s.add("image_topic", p.image_topic).doc("bottom image drawn on for the debug image");
   s.add("marker_z_m", p.marker_z_m).unit("m").doc("height of the match lines in rviz");
   s.add("stale_after_s", p.stale_after_s).unit("s").above(0.0).doc("diagnostics: no frame / fix for this long");
+  s.add("late_after_s", p.late_after_s).unit("s").above(0.0).doc("a result this long after its frame is late");
   s.ignore("diagnostic_period");
   s.ignore("image_transport");
 }

@@ -82,6 +82,9 @@ void FeatureExtractorRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("frames", frames_);
   status.add("refused", refused_);
   status.add("dropped_before_callback", dropped_);
+  // The pipeline's common keys (collected by ardrone_tools' run_supervisor into run_summary.json).
+  status.add("frames_dropped", dropped_);
+  status.add("frames_late", 0);
   status.add("mean_keypoints", frames_ ? static_cast<double>(keypoints_) / frames_ : 0.0);
   status.add("mean_ms", frames_ ? ms_sum_ / frames_ : 0.0);
   status.add("max_ms", ms_max_);

@@ -650,6 +650,16 @@ void MapperRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   add("frames_", texture_counts_);
   add("feature_frames_", feature_counts_);
   add("sonar_", sonar_counts_);
+  // The pipeline's common keys (collected by ardrone_tools' run_supervisor into run_summary.json):
+  // camera frames never received (the larger of the images' and the feature frames' seq gaps), and
+  // frames skipped because the EKF's tf had already forgotten their stamp.
+  auto count = [](const Counters& c, const std::string& key)
+  {
+    const auto it = c.skipped.find(key);
+    return it == c.skipped.end() ? std::uint64_t{0} : it->second;
+  };
+  status.add("frames_dropped", std::max(texture_counts_.dropped, feature_counts_.dropped));
+  status.add("frames_late", count(texture_counts_, "no_pose_too_old") + count(feature_counts_, "no_pose_too_old"));
   status.add("cells", features_.size());
   status.add("tiles", texture_.tileCount());
   status.add("elevation_leaves", elevation_.leafCount());

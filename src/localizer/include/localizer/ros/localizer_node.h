@@ -87,6 +87,11 @@ private:
   std::uint64_t lost_spells_ = 0;
   std::uint64_t refused_ = 0;
   std::uint64_t cell_messages_refused_ = 0;
+  // Feature frames this node never received (gaps in their header.seq: its queue overflowed), and
+  // frames whose result came late.
+  std::uint64_t frames_dropped_ = 0;
+  std::uint64_t frames_late_ = 0;
+  std::uint32_t last_seq_ = 0;
   ros::Time last_frame_;
   ros::Time last_fix_;
   std::string last_status_ = "no frame yet";

@@ -28,6 +28,9 @@ struct NodeParams
   std::string image_topic = "/ardrone/bottom/image_raw";
   double marker_z_m = 0.01;    // height of the match lines in rviz
   double stale_after_s = 2.0;  // diagnostics: no frame / no fix for this long
+  // A frame whose result leaves more than this after its stamp (sim time) counts as late: the EKF's
+  // history (config/ekf.yaml history_length_s) no longer holds its stamp.
+  double late_after_s = 2.0;
 
   void validate() const;
 };
