@@ -7,7 +7,8 @@
      localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
      see include/record_run.launch for the topics and sizes), RESULTS/run_summary.json and the maps
-     in RESULTS/map/ (include/visual_map.launch; mapping switched off after mapping_rounds). The
+     in RESULTS/map/ (include/visual_map.launch; mapping switched off after mapping_rounds; with
+     map:=DIR a saved map is loaded and nothing is mapped: the localizer works on it from take-off). The
      recorder lets the autopilot take off once it listens; when /autopilot/done arrives it closes
      the bag (SIGINT to rosbag record) and exits, and its exit (required) ends this launch. -->
 <launch>
@@ -33,7 +34,13 @@
   <arg name="mapping" default="true" doc="run the maps (launch/include/visual_map.launch); RESULTS/map/ is written at the end"/>
   <arg name="mapping_rounds" default="1"
        doc="rounds mapped before /visual_map/set_mapping switches mapping off (the paper: 1); 0 = map every round"/>
-  <arg name="map_dir" default="" doc="map directory loaded at start ('' = start empty)"/>
+  <arg name="map_dir" default="" doc="map directory loaded at start, mapping on as usual ('' = start empty)"/>
+  <arg name="map" default=""
+       doc="a saved map directory (e.g. an earlier run's RESULTS/map): loaded at start, mapping off for the whole run, the localizer localizing from the first frame ('' = map as usual; overrides map_dir and mapping_rounds)"/>
+  <!-- The EKF's initial pose minus the true take-off pose (m, m, rad): a kidnapped start. -->
+  <arg name="ekf_offset_x" default="0.0"/>
+  <arg name="ekf_offset_y" default="0.0"/>
+  <arg name="ekf_offset_yaw" default="0.0"/>
   <!-- Take-off pose (the simulator's, and the EKF's initial pose): landmark A, heading +x. -->
   <arg name="start_x" default="0.0"/>
   <arg name="start_y" default="1.0"/>
@@ -61,20 +68,24 @@
     <arg name="start_yaw" value="$(arg start_yaw)"/>
   </include>
 
-  <!-- State estimation: the EKF, started at the true take-off pose (map = world frame). -->
+  <!-- State estimation: the EKF, started at the true take-off pose (map = world frame), or off it by
+       ekf_offset_*. -->
   <include if="$(arg ekf)" file="$(dirname)/include/ekf.launch">
-    <arg name="initial_x" value="$(arg start_x)"/>
-    <arg name="initial_y" value="$(arg start_y)"/>
+    <arg name="initial_x" value="$(eval float(arg('start_x')) + float(arg('ekf_offset_x')))"/>
+    <arg name="initial_y" value="$(eval float(arg('start_y')) + float(arg('ekf_offset_y')))"/>
     <arg name="initial_z" value="$(arg start_base_height)"/>
-    <arg name="initial_yaw" value="$(arg start_yaw)"/>
+    <arg name="initial_yaw" value="$(eval float(arg('start_yaw')) + float(arg('ekf_offset_yaw')))"/>
     <arg name="localization" value="$(arg localization)"/>
   </include>
 
-  <!-- Mapping (visual_map): the feature extractor and the mapper, saving RESULTS/map/ at the end. -->
+  <!-- Mapping (visual_map): the feature extractor and the mapper, saving RESULTS/map/ at the end;
+       with map:=DIR the mapper loads DIR and never maps (its map is the localizer's from the first
+       frame, through the latched /visual_map/feature_cells_snapshot). -->
   <include if="$(arg mapping)" file="$(dirname)/include/visual_map.launch">
     <arg name="save_dir" value="$(arg results)/map"/>
-    <arg name="map_dir" value="$(arg map_dir)"/>
-    <arg name="mapping_rounds" value="$(arg mapping_rounds)"/>
+    <arg name="map_dir" value="$(eval arg('map') if arg('map') else arg('map_dir'))"/>
+    <arg name="mapping" value="$(eval not arg('map'))"/>
+    <arg name="mapping_rounds" value="$(eval 0 if arg('map') else arg('mapping_rounds'))"/>
   </include>
 
   <!-- Localization (localizer): frames against the feature map around the EKF's pose; its fixes

@@ -98,9 +98,6 @@ install(TARGETS bench_${PROJECT_NAME} bench_${PROJECT_NAME}_ransac ${PROJECT_NAM
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-catkin_install_python(PROGRAMS scripts/round_errors
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-)
 install(FILES nodelet_plugins.xml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
@@ -135,6 +132,11 @@ if(CATKIN_ENABLE_TESTING)
   # EKF and visual_map's nodes in the same workspace build (test_depend).
   if(TARGET ardrone_sim_node AND TARGET autopilot_node AND TARGET ardrone_ekf_node AND TARGET feature_extractor)
     add_rostest(test/ros/sim_closed_loop.test
+      DEPENDENCIES ${PROJECT_NAME}_node ardrone_sim_node autopilot_node ardrone_ekf_node feature_extractor)
+    # A saved map on the simulator: map reuse from take-off and the kidnapped start (~2.5 min; each
+    # run is sim.launch on its own roscore port, analysed with ardrone_tools.run_analysis).
+    catkin_run_tests_target(pytest test_saved_map pytest-test_saved_map.xml
+      COMMAND "/usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test/python/test_saved_map.py --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_saved_map.xml"
       DEPENDENCIES ${PROJECT_NAME}_node ardrone_sim_node autopilot_node ardrone_ekf_node feature_extractor)
   else()
     message(STATUS "${PROJECT_NAME}: simulator, autopilot, EKF or visual_map nodes not in this build: closed-loop test skipped")

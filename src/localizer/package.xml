@@ -32,11 +32,12 @@
   <depend>tf2_ros</depend>
   <depend>visual_map</depend>
   <depend>visualization_msgs</depend>
-  <exec_depend>rosbag</exec_depend>
   <test_depend>ardrone_autopilot</test_depend>
   <test_depend>ardrone_ekf</test_depend>
   <test_depend>ardrone_sim</test_depend>
+  <test_depend>ardrone_tools</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rosunit</test_depend>
