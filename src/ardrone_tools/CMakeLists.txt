@@ -35,7 +35,7 @@ get_filename_component(ARDRONE_TOOLS_SUITE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.
 target_compile_definitions(motion_validation PRIVATE
   ARDRONE_TOOLS_SIM_CONFIG="${ARDRONE_TOOLS_SUITE_ROOT}/config/sim.yaml")
 
-catkin_install_python(PROGRAMS scripts/map_accuracy scripts/round_errors
+catkin_install_python(PROGRAMS scripts/localization_experiment scripts/map_accuracy scripts/round_errors
   scripts/run_supervisor scripts/validate_motion_model
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
