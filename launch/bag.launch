@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- A recorded flight through the stack, ending by itself when the bag is done:
        roslaunch launch/bag.launch bag:=$PWD/results/sim/run.bag results:=$PWD/results/bag
-     Plays the bag with rosbag play (clock from the bag, use_sim_time) through the EKF (and, when
-     their launch files exist, visual_map and the localizer). The bag is this suite's (sim.launch's
+     Plays the bag with rosbag play (clock from the bag, use_sim_time) through the EKF, visual_map
+     and the localizer. The bag is this suite's (sim.launch's
      or record.launch's run.bag) or one recorded with ardrone_autonomy: format:=auto tells them
      apart by their message types; an ardrone_autonomy bag is converted into this suite's topics,
      frames and SI units (config/autonomy_bridge.yaml) into RESULTS/.input_suite.bag first and that
@@ -53,13 +53,15 @@
     <arg name="localization" value="$(arg localization)"/>
   </include>
 
-  <!-- Mapping and localization go here once visual_map and the localizer are merged:
-       include/visual_map.launch if="$(eval mapping or localization)" (the localizer matches
-       against its feature cells) with map_dir = $(arg map), mapping = $(arg mapping) and
-       save_on_exit = false (the player saves through /visual_map/save after a complete playback;
-       a save at exit would also write a refused or failed run's map), and
-       include/localizer.launch if="$(arg localization)". The player already records
-       /localizer/pose and /localizer/result. -->
+  <!-- Mapping and localization: visual_map runs whenever the localizer needs its feature cells;
+       save_on_exit is false because the player saves through /visual_map/save after a complete
+       playback only (a save at exit would also write a refused or failed run's map). -->
+  <include if="$(eval mapping or localization)" file="$(dirname)/include/visual_map.launch">
+    <arg name="map_dir" value="$(arg map)"/>
+    <arg name="mapping" value="$(arg mapping)"/>
+    <arg name="save_on_exit" value="false"/>
+  </include>
+  <include if="$(arg localization)" file="$(dirname)/include/localizer.launch"/>
 
   <!-- bridge:=live: converts an ardrone_autonomy bag's topics, remapped under /ardrone_autonomy/input,
        as they are played (idle for this suite's bags). -->

@@ -30,6 +30,7 @@
 
   <exec_depend>ardrone_msgs</exec_depend>
   <exec_depend>catkin</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>genpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
