@@ -4,18 +4,19 @@ project(ardrone_tools)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS ardrone_autopilot ardrone_ekf ardrone_sim geometry_msgs nav_msgs rosbag sensor_msgs
-  visual_map)
+find_package(catkin REQUIRED COMPONENTS ardrone_autopilot ardrone_ekf ardrone_msgs ardrone_sim cv_bridge geometry_msgs
+  localizer nav_msgs rosbag sensor_msgs std_msgs visual_map)
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS ardrone_autopilot ardrone_ekf ardrone_sim geometry_msgs nav_msgs rosbag sensor_msgs visual_map
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_offline
+  CATKIN_DEPENDS ardrone_autopilot ardrone_ekf ardrone_msgs ardrone_sim cv_bridge geometry_msgs localizer nav_msgs rosbag
+    sensor_msgs std_msgs visual_map
   DEPENDS EIGEN3 OpenCV YAML_CPP
 )
 
@@ -52,12 +53,23 @@ target_link_libraries(calibrate_ekf ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(calibrate_ekf PRIVATE ${OUR_WARNINGS})
 target_compile_definitions(calibrate_ekf PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 
-install(TARGETS ${PROJECT_NAME}_core
+# The offline processor: a bag through the EKF, extractor, maps and localizer cores, no ROS master (rosbag
+# API and the nodes' message conversions; extraction in a worker pool ahead of the sequential estimator).
+add_library(${PROJECT_NAME}_offline src/offline_processor.cpp)
+target_link_libraries(${PROJECT_NAME}_offline ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES} pthread)
+target_compile_options(${PROJECT_NAME}_offline PRIVATE ${OUR_WARNINGS})
+add_dependencies(${PROJECT_NAME}_offline ${catkin_EXPORTED_TARGETS})
+add_executable(offline_process src/tools/offline_process_main.cpp)
+target_link_libraries(offline_process ${PROJECT_NAME}_offline)
+target_compile_options(offline_process PRIVATE ${OUR_WARNINGS})
+target_compile_definitions(offline_process PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS calibrate_ekf ekf_consistency motion_validation RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS calibrate_ekf ekf_consistency motion_validation offline_process RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -74,6 +86,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ekf_calibration ${PROJECT_NAME}_core pthread)
   target_compile_options(test_ekf_calibration PRIVATE ${OUR_WARNINGS})
   target_compile_definitions(test_ekf_calibration PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+
+  # The offline processor on bags written by the test: bit-identical outputs, bad input refused.
+  catkin_add_gtest(test_offline_processor test/unit/offline_processor_test.cpp test/unit/test_main.cpp)
+  target_link_libraries(test_offline_processor ${PROJECT_NAME}_offline)
+  target_compile_options(test_offline_processor PRIVATE ${OUR_WARNINGS})
+  target_compile_definitions(test_offline_processor PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
   # on a free port), and roslaunch's file check of the suite-level launch files (the

@@ -15,13 +15,17 @@
 
   <depend>ardrone_autopilot</depend>
   <depend>ardrone_ekf</depend>
+  <depend>ardrone_msgs</depend>
   <depend>ardrone_sim</depend>
+  <depend>cv_bridge</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
+  <depend>localizer</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>visual_map</depend>
   <depend>yaml-cpp</depend>
 
@@ -29,7 +33,6 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
 
   <test_depend>ardrone_driver</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -1,0 +1,995 @@
+#include "ardrone_tools/offline_processor.h"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <queue>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <ardrone_msgs/FeatureCells.h>
+#include <ardrone_msgs/FrameFeatures.h>
+#include <ardrone_msgs/LocalizationResult.h>
+#include <cv_bridge/cv_bridge.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TwistWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
+#include <sensor_msgs/image_encodings.h>
+#include <std_msgs/String.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <yaml-cpp/yaml.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "ardrone_common/param_schema.h"
+#include "ardrone_ekf/config_yaml.h"
+#include "ardrone_ekf/estimator.h"
+#include "ardrone_ekf/ros/conversions.h"
+#include "localizer/localizer.h"
+#include "localizer/ros/conversions.h"
+#include "localizer/ros/param_reader.h"
+#include "visual_map/camera_model.h"
+#include "visual_map/elevation_map.h"
+#include "visual_map/feature_extractor.h"
+#include "visual_map/feature_map.h"
+#include "visual_map/map_io.h"
+#include "visual_map/params.h"
+#include "visual_map/ros/conversions.h"
+#include "visual_map/texture_map.h"
+
+namespace ardrone_tools
+{
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string kImu = "/ardrone/imu";
+const std::string kVelocity = "/ardrone/velocity";
+const std::string kSonar = "/ardrone/sonar";
+const std::string kImage = "/ardrone/bottom/image_raw";
+const std::string kCameraInfo = "/ardrone/bottom/camera_info";
+const std::string kTruth = "/ground_truth/odometry";
+const std::string kStatus = "/autopilot/status";
+// How far (bag time) messages are held to be put in stamp order across topics.
+constexpr double kReorderWindowS = 0.5;
+
+// One frame's extraction, done by a worker: the features and the RGB image for the texture map.
+struct Extraction
+{
+  visual_map::ExtractStatus status = visual_map::ExtractStatus::kOk;
+  visual_map::FrameFeatureSet features;
+  cv::Mat rgb;
+  bool rgb_ok = false;
+  std::string error;
+};
+
+// A fixed pool of workers, each with its own extractor (OpenCV's detectors are not shared between threads).
+class ExtractorPool
+{
+public:
+  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask)
+  {
+    for (int i = 0; i < threads; ++i)
+    {
+      auto extractor = std::make_shared<visual_map::FeatureExtractor>(params);
+      if (!mask.empty())
+        extractor->setMask(mask);
+      workers_.emplace_back([this, extractor] { run(*extractor); });
+    }
+  }
+  ~ExtractorPool()
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (std::thread& t : workers_)
+      t.join();
+  }
+  std::shared_future<Extraction> submit(const sensor_msgs::ImageConstPtr& image)
+  {
+    auto job = std::make_shared<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>(
+        [image](visual_map::FeatureExtractor& ex) { return extract(ex, image); });
+    std::shared_future<Extraction> f = job->get_future().share();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      jobs_.push_back(job);
+    }
+    cv_.notify_one();
+    return f;
+  }
+
+private:
+  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg)
+  {
+    Extraction out;
+    cv_bridge::CvImageConstPtr image;
+    try
+    {
+      image = cv_bridge::toCvShare(msg);
+    }
+    catch (const cv_bridge::Exception& e)
+    {
+      out.status = visual_map::ExtractStatus::kBadEncoding;
+      out.error = e.what();
+      return out;
+    }
+    const bool bgr = msg->encoding == sensor_msgs::image_encodings::BGR8;
+    out.status = ex.extract(image->image, &out.features, bgr);
+    if (bgr)
+    {
+      cv::cvtColor(image->image, out.rgb, cv::COLOR_BGR2RGB);
+      out.rgb_ok = true;
+    }
+    else if (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
+             msg->encoding == sensor_msgs::image_encodings::MONO8)
+    {
+      out.rgb = image->image;
+      out.rgb_ok = true;
+    }
+    return out;
+  }
+  void run(visual_map::FeatureExtractor& ex)
+  {
+    for (;;)
+    {
+      std::shared_ptr<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>> job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        cv_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+        if (jobs_.empty())
+          return;
+        job = jobs_.front();
+        jobs_.pop_front();
+      }
+      (*job)(ex);
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::shared_ptr<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>> jobs_;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+// A message read from the bag, waiting in the reorder buffer.
+struct Pending
+{
+  double stamp_s = 0.0;
+  std::uint64_t order = 0;  // read order: ties keep the bag's order
+  std::string topic;
+  ros::Time bag_time;
+  sensor_msgs::ImuConstPtr imu;
+  geometry_msgs::TwistWithCovarianceStampedConstPtr velocity;
+  sensor_msgs::RangeConstPtr sonar;
+  sensor_msgs::ImageConstPtr image;
+  sensor_msgs::CameraInfoConstPtr info;
+  nav_msgs::OdometryConstPtr truth;
+  std_msgs::StringConstPtr status;
+  std::shared_future<Extraction> extraction;
+};
+
+struct Later
+{
+  bool operator()(const std::shared_ptr<Pending>& a, const std::shared_ptr<Pending>& b) const
+  {
+    return a->stamp_s != b->stamp_s ? a->stamp_s > b->stamp_s : a->order > b->order;
+  }
+};
+
+Eigen::Isometry3d mountFromYaml(const YAML::Node& frames, const std::string& name, bool* found)
+{
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  *found = false;
+  const YAML::Node f = frames[name];
+  if (!f || !f["xyz"] || !f["xyzw"])
+    return T;
+  const std::vector<double> xyz = f["xyz"].as<std::vector<double>>();
+  const std::vector<double> q = f["xyzw"].as<std::vector<double>>();
+  if (xyz.size() != 3 || q.size() != 4)
+    throw OfflineError(kExitUsage, "frames.yaml: frames/" + name + " needs xyz [3] and xyzw [4]");
+  T.translation() << xyz[0], xyz[1], xyz[2];
+  T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+  *found = true;
+  return T;
+}
+
+double yawOf(const geometry_msgs::Quaternion& q)
+{
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+std::string jsonNumber(double v)
+{
+  if (!std::isfinite(v))
+    return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string formatDuration(double s)
+{
+  char buf[32];
+  const long t = std::lround(std::max(0.0, s));
+  std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+// Runs argv (no shell); returns its exit status, -1 if it could not be started.
+int runCommand(const std::vector<std::string>& argv)
+{
+  std::vector<char*> args;
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0)
+  {
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0)
+    return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The localizer's covariance from the odometry the EKF publishes at this state (as the node sees it).
+Eigen::Matrix3d covarianceOf(const ardrone_ekf::FilterState& s, const Eigen::Matrix3d& gyro_cov, bool* ok)
+{
+  Eigen::Matrix3d cov;
+  *ok = localizer::covarianceFromOdometry(ardrone_ekf::toOdometry(s, "map", "base_link", gyro_cov), &cov);
+  return cov;
+}
+
+}  // namespace
+
+std::string OfflineSummary::json() const
+{
+  std::ostringstream j;
+  auto counts = [&j](const std::map<std::string, std::uint64_t>& m)
+  {
+    j << "{";
+    bool first = true;
+    for (const auto& kv : m)
+    {
+      j << (first ? "" : ", ") << "\"" << kv.first << "\": " << kv.second;
+      first = false;
+    }
+    j << "}";
+  };
+  j << "{\n  \"messages\": " << messages << ",\n  \"out_of_order_dropped\": ";
+  counts(out_of_order);
+  j << ",\n  \"frames\": " << frames << ",\n  \"frames_refused\": " << frames_refused
+    << ",\n  \"keypoints\": " << keypoints << ",\n  \"texture_frames\": " << texture_frames
+    << ",\n  \"feature_frames\": " << feature_frames << ",\n  \"sonar_used\": " << sonar_used
+    << ",\n  \"mapper_skipped\": ";
+  counts(skipped);
+  j << ",\n  \"localizer_frames\": " << localizer_frames << ",\n  \"fixes\": " << fixes
+    << ",\n  \"fixes_fused\": " << fixes_fused << ",\n  \"odometry\": " << odometry << ",\n  \"cells\": " << cells
+    << ",\n  \"tiles\": " << tiles << ",\n  \"mapping_off_at_s\": " << jsonNumber(mapping_off_at_s)
+    << ",\n  \"first_stamp_s\": " << jsonNumber(first_stamp_s) << ",\n  \"last_stamp_s\": " << jsonNumber(last_stamp_s)
+    << ",\n  \"ground_truth\": " << (has_truth ? "true" : "false") << "\n}\n";
+  return j.str();
+}
+
+OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
+{
+  OfflineSummary sum;
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (o.bag.empty() || o.out_dir.empty())
+    throw OfflineError(kExitUsage, "--bag and --out are required");
+  if (o.rounds < 1 || o.mapping_rounds < 0)
+    throw OfflineError(kExitUsage, "--rounds must be >= 1 and --mapping-rounds >= 0");
+  std::error_code ec;
+  if (!fs::is_regular_file(o.bag, ec))
+    throw OfflineError(kExitNoBag, "bag '" + o.bag + "' does not exist or is not a file");
+
+  // Configuration: the nodes' YAMLs through the nodes' own schemas.
+  const std::string cfg = o.config_dir.empty() ? std::string(".") : o.config_dir;
+  ardrone_ekf::EkfConfig ekf_cfg;
+  visual_map::ExtractorNodeParams ex_params;
+  visual_map::MapperNodeParams map_params;
+  localizer::LocalizerConfig loc_cfg;
+  YAML::Node frames;
+  try
+  {
+    std::vector<std::string> unknown;
+    ekf_cfg = ardrone_ekf::loadConfigYaml(cfg + "/ekf.yaml", &unknown);
+    for (const std::string& k : unknown)
+      log << "offline_process: ekf.yaml: unknown key '" << k << "' ignored\n";
+    {
+      ardrone_common::ParamSchema s("feature_extractor parameters");
+      visual_map::declareParams(s, ex_params);
+      for (const std::string& k : s.readFile(cfg + "/visual_map.yaml"))
+        log << "offline_process: visual_map.yaml: unknown key '" << k << "' ignored\n";
+      ex_params.validate();
+    }
+    {
+      ardrone_common::ParamSchema s("visual_map parameters");
+      visual_map::declareParams(s, map_params);
+      s.readFile(cfg + "/visual_map.yaml");
+      map_params.validate();
+    }
+    {
+      std::string mode = localizer::toString(loc_cfg.core.mode);
+      ardrone_common::ParamSchema s("localizer parameters");
+      localizer::declareParams(s, loc_cfg.core, mode);
+      localizer::declareParams(s, loc_cfg.node);
+      for (const std::string& k : s.readFile(cfg + "/localizer.yaml"))
+        log << "offline_process: localizer.yaml: unknown key '" << k << "' ignored\n";
+      localizer::parseMode(mode, &loc_cfg.core.mode);
+      loc_cfg.core.validate();
+      loc_cfg.node.validate();
+    }
+    frames = YAML::LoadFile(cfg + "/frames.yaml")["frames"];
+  }
+  catch (const OfflineError&)
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    throw OfflineError(kExitUsage, std::string("configuration in '") + cfg + "': " + e.what());
+  }
+  ekf_cfg.node.localization = o.localization;
+
+  cv::Mat mask;
+  if (!ex_params.mask_file.empty())
+  {
+    mask = cv::imread(ex_params.mask_file, cv::IMREAD_GRAYSCALE);
+    if (mask.empty())
+      throw OfflineError(kExitUsage, "mask_file '" + ex_params.mask_file + "' cannot be read as an image");
+  }
+  bool have_cam_mount = false;
+  bool have_sonar_mount = false;
+  const Eigen::Isometry3d T_base_camera_yaml = mountFromYaml(frames, "bottom_camera", &have_cam_mount);
+  const Eigen::Isometry3d T_base_sonar = mountFromYaml(frames, "sonar_link", &have_sonar_mount);
+  const Eigen::Isometry3d T_base_camera = have_cam_mount ? T_base_camera_yaml : visual_map::defaultBottomCameraMount();
+
+  // The bag.
+  rosbag::Bag bag;
+  try
+  {
+    bag.open(o.bag, rosbag::bagmode::Read);
+  }
+  catch (const rosbag::BagException& e)
+  {
+    throw OfflineError(kExitCorruptBag, "bag '" + o.bag + "' cannot be read (truncated, unindexed or not a bag: " +
+                                            "'rosbag reindex' repairs an unclosed one): " + e.what());
+  }
+  std::uint64_t total_frames = 0;
+  try
+  {
+    rosbag::View images(bag, rosbag::TopicQuery(kImage));
+    total_frames = images.size();
+    if (total_frames == 0)
+      throw OfflineError(kExitNoImages, "bag '" + o.bag + "' has no " + kImage +
+                                            " messages: nothing to map or localize (record it with images:=true)");
+    if (!o.extract_only)
+    {
+      rosbag::View info(bag, rosbag::TopicQuery(kCameraInfo));
+      if (info.size() == 0)
+        throw OfflineError(kExitNoImages, "bag '" + o.bag + "' has no " + kCameraInfo + ": the frames cannot be cast");
+    }
+  }
+  catch (const rosbag::BagException& e)
+  {
+    throw OfflineError(kExitCorruptBag, "bag '" + o.bag + "' is corrupt: " + e.what());
+  }
+
+  // The EKF's initial pose: given, else the first ground truth (the simulator's EKF starts at the true
+  // take-off pose), else ekf.yaml's.
+  std::array<double, 4> initial = ekf_cfg.ekf.initial_pose;
+  if (o.has_initial_pose)
+    initial = o.initial_pose;
+  else
+  {
+    try
+    {
+      rosbag::View truth(bag, rosbag::TopicQuery(kTruth));
+      for (const rosbag::MessageInstance& m : truth)
+      {
+        const nav_msgs::OdometryConstPtr t = m.instantiate<nav_msgs::Odometry>();
+        if (t)
+        {
+          initial = {t->pose.pose.position.x, t->pose.pose.position.y, t->pose.pose.position.z,
+                     yawOf(t->pose.pose.orientation)};
+          break;
+        }
+      }
+    }
+    catch (const std::exception& e)
+    {
+      throw OfflineError(kExitCorruptBag, "bag '" + o.bag + "': ground truth unreadable: " + e.what());
+    }
+  }
+  ekf_cfg.ekf.initial_pose = initial;
+
+  std::unique_ptr<ardrone_ekf::Estimator> ekf;
+  std::unique_ptr<localizer::Localizer> loc;
+  try
+  {
+    ardrone_ekf::EkfParams p = ekf_cfg.ekf;
+    p.fuse_pose = ekf_cfg.ekf.fuse_pose && ekf_cfg.node.localization;
+    ekf = std::make_unique<ardrone_ekf::Estimator>(p);
+    loc = std::make_unique<localizer::Localizer>(loc_cfg.core);
+  }
+  catch (const std::exception& e)
+  {
+    throw OfflineError(kExitUsage, std::string("configuration: ") + e.what());
+  }
+  if (have_sonar_mount)
+    ekf->setSonarMount(T_base_sonar.translation(), Eigen::Quaterniond(T_base_sonar.linear()));
+
+  visual_map::TextureMap texture(map_params.texture);
+  visual_map::FeatureMap features(map_params.features);
+  visual_map::ElevationMap elevation(map_params.elevation);
+  localizer::FeatureMap loc_map;
+  if (!o.map_dir.empty())
+  {
+    try
+    {
+      log << "offline_process: loaded " << o.map_dir << ": "
+          << visual_map::loadMapDirectory(o.map_dir, &texture, &features, &elevation) << "\n";
+    }
+    catch (const std::exception& e)
+    {
+      throw OfflineError(kExitUsage, std::string("--map: ") + e.what());
+    }
+    std_msgs::Header h;
+    h.frame_id = map_params.map_frame;
+    std::string why;
+    if (features.size() > 0 &&
+        !localizer::mergeCells(*visual_map::ros_conversions::toMsg(features, nullptr, h), &loc_map, &why))
+      throw OfflineError(kExitUsage, "--map: feature cells refused by the localizer: " + why);
+  }
+  bool mapping = o.mapping && map_params.mapping;
+
+  // Output bag: the given one, or a temporary one for the metrics.
+  fs::create_directories(o.out_dir, ec);
+  if (ec)
+    throw OfflineError(kExitOutput, "cannot create '" + o.out_dir + "': " + ec.message());
+  const std::string tag = std::to_string(getpid());
+  const std::string est_bag_path =
+      o.output_bag.empty() ? o.out_dir + "/.estimates-" + tag + ".bag" : o.output_bag + ".partial-" + tag;
+  rosbag::Bag out;
+  if (!o.extract_only)
+  {
+    try
+    {
+      out.open(est_bag_path, rosbag::bagmode::Write);
+      out.setCompression(rosbag::compression::LZ4);
+    }
+    catch (const rosbag::BagException& e)
+    {
+      throw OfflineError(kExitOutput, "cannot write '" + est_bag_path + "': " + e.what());
+    }
+  }
+  auto cleanup_bag = [&]()
+  {
+    if (out.isOpen())
+      out.close();
+    fs::remove(est_bag_path, ec);
+  };
+
+  unsigned hw = std::thread::hardware_concurrency();
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, hw));
+  cv::setNumThreads(1);  // our own pool uses the cores; OpenCV's inside each worker would oversubscribe them
+  const std::size_t lookahead = 24;  // frames read and submitted ahead of the estimator
+
+  // State of the processing (as the nodes hold it).
+  Eigen::Matrix3d gyro_cov =
+      Eigen::Matrix3d::Identity() * ekf_cfg.ekf.gyro_noise_radps * ekf_cfg.ekf.gyro_noise_radps * 200.0;
+  std::unique_ptr<visual_map::PinholeCamera> camera;
+  bool have_intrinsics = false;
+  visual_map::CameraIntrinsics intrinsics;
+  double last_published_s = -1.0;
+  double next_publish_s = -1.0;
+  std::map<std::string, double> last_stamp;
+  int status_total = 0;
+  const bool tty = o.progress && isatty(STDERR_FILENO);
+  auto last_progress = std::chrono::steady_clock::now();
+
+  auto write = [&](const std::string& topic, double stamp_s, const auto& msg)
+  {
+    ros::Time t;
+    t.fromSec(std::max(stamp_s, 1e-6));
+    out.write(topic, t, msg);
+  };
+  auto publishOdometry = [&]()
+  {
+    if (!ekf->started())
+      return;
+    const double t = ekf->latest().stamp_s;
+    if (t <= last_published_s)
+      return;
+    if (ekf_cfg.node.publish_rate_hz > 0.0)
+    {
+      if (next_publish_s < 0.0)
+        next_publish_s = t;
+      if (t < next_publish_s)
+        return;
+      next_publish_s +=
+          std::ceil((t - next_publish_s + 1e-12) * ekf_cfg.node.publish_rate_hz) / ekf_cfg.node.publish_rate_hz;
+      if (next_publish_s <= t)
+        next_publish_s = t + 1.0 / ekf_cfg.node.publish_rate_hz;
+    }
+    last_published_s = t;
+    write("/ardrone_ekf/odometry", t,
+          ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov));
+    ++sum.odometry;
+  };
+  auto poseAt = [&](double stamp_s, const Eigen::Isometry3d& T_base_sensor, Eigen::Isometry3d* T,
+                    ardrone_ekf::FilterState* state) -> bool
+  {
+    if (!ekf->started())
+      return false;
+    *state = ekf->stateAt(stamp_s);
+    *T = ardrone_ekf::toIsometry(*state) * T_base_sensor;
+    return T->matrix().allFinite();
+  };
+
+  auto processFrame = [&](Pending& p)
+  {
+    const Extraction x = p.extraction.get();
+    ++sum.frames;
+    if (x.status != visual_map::ExtractStatus::kOk)
+    {
+      ++sum.frames_refused;
+      return;
+    }
+    sum.keypoints += x.features.keypoints.size();
+    if (o.extract_only)
+      return;
+    const sensor_msgs::Image& img = *p.image;
+    const ardrone_msgs::FrameFeaturesPtr fmsg = visual_map::ros_conversions::toMsg(
+        x.features, img.header, x.rgb.cols > 0 ? x.rgb.cols : img.width, x.rgb.rows > 0 ? x.rgb.rows : img.height);
+    const double stamp = img.header.stamp.toSec();
+    Eigen::Isometry3d T_map_camera;
+    ardrone_ekf::FilterState state;
+    const bool have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
+
+    // The localizer, against the cells mapped from the earlier frames.
+    ++sum.localizer_frames;
+    localizer::LocalizationOutcome lo;
+    localizer::Frame frame;
+    std::string why;
+    localizer::PoseEstimate estimate;
+    if (!localizer::fromMsg(*fmsg, &frame, &why))
+    {
+      lo.status = localizer::Status::kBadFrame;
+      lo.message = why;
+    }
+    else if (have_intrinsics && (static_cast<int>(fmsg->image_width) != intrinsics.width_px ||
+                                 static_cast<int>(fmsg->image_height) != intrinsics.height_px))
+    {
+      lo.status = localizer::Status::kBadFrame;
+      lo.message = "frame size differs from camera_info";
+    }
+    else if (!have_intrinsics)
+      lo = loc->process(frame, estimate, loc_map);
+    else if (!have_pose)
+    {
+      lo.status = localizer::Status::kBadPose;
+      lo.message = "no EKF pose at the frame's stamp";
+    }
+    else
+    {
+      estimate.p_map_base_m = state.position();
+      const Eigen::Quaterniond q = state.orientation();
+      double roll = 0.0, pitch = 0.0, yaw = 0.0;
+      tf2::Matrix3x3(tf2::Quaternion(q.x(), q.y(), q.z(), q.w())).getRPY(roll, pitch, yaw);
+      estimate.roll_rad = roll;
+      estimate.pitch_rad = pitch;
+      estimate.yaw_rad = yaw;
+      bool ok = false;
+      const Eigen::Matrix3d cov = covarianceOf(state, gyro_cov, &ok);
+      if (ok)
+        estimate.covariance = cov;
+      else
+      {
+        const double sxy = loc_cfg.node.default_sigma_xy_m, syaw = loc_cfg.node.default_sigma_yaw_rad;
+        estimate.covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+      }
+      lo = loc->process(frame, estimate, loc_map);
+      if (lo.fix())
+      {
+        ++sum.fixes;
+        const geometry_msgs::PoseWithCovarianceStamped pose =
+            localizer::toPoseMsg(lo, estimate, img.header.stamp, loc_cfg.node.map_frame);
+        write("/localizer/pose", stamp, pose);
+        if (o.localization && pose.header.frame_id == ekf_cfg.node.map_frame)
+        {
+          const ardrone_ekf::ProcessResult r = ekf->process(ardrone_ekf::fromMsg(pose));
+          if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
+            ++sum.fixes_fused;
+        }
+      }
+    }
+    write("/localizer/result", stamp,
+          localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
+
+    // The maps (the mapper node's checks and order).
+    if (!mapping)
+      return;
+    auto skip = [&](const std::string& reason) { ++sum.skipped[reason]; };
+    if (!camera)
+      return skip("no_camera_info");
+    if (camera->intrinsics().width_px != static_cast<int>(img.width) ||
+        camera->intrinsics().height_px != static_cast<int>(img.height))
+      return skip("camera_info_size_mismatch");
+    if (!have_pose)
+      return skip("no_pose");
+    if (!x.rgb_ok)
+      skip("bad_encoding");
+    else
+    {
+      const visual_map::FrameSkip s = texture.insert(x.rgb, *camera, T_map_camera);
+      if (s != visual_map::FrameSkip::kNone)
+        skip(std::string("texture_") + visual_map::toString(s));
+      else
+        ++sum.texture_frames;
+    }
+    visual_map::FrameFeatureSet ff;
+    visual_map::DescriptorLayout layout;
+    if (!visual_map::ros_conversions::fromMsg(*fmsg, &ff, &layout, &why))
+      return skip("bad_message");
+    const Eigen::Vector3d axis = T_map_camera.linear().col(2);
+    const double tilt = std::acos(std::clamp(-axis.z() / axis.norm(), -1.0, 1.0));
+    const double altitude = T_map_camera.translation().z() - map_params.texture.floor_z_m;
+    if (tilt > map_params.texture.max_tilt_rad)
+      return skip("features_tilt");
+    if (altitude < map_params.texture.min_altitude_m || altitude > map_params.texture.max_altitude_m)
+      return skip("features_altitude");
+    std::vector<std::size_t> changed;
+    try
+    {
+      changed =
+          features.update(visual_map::castToFloor(*camera, T_map_camera, ff, map_params.features.floor_z_m), layout);
+    }
+    catch (const std::invalid_argument&)
+    {
+      return skip("descriptor_mismatch");
+    }
+    ++sum.feature_frames;
+    if (!changed.empty())
+    {
+      std_msgs::Header h;
+      h.stamp = img.header.stamp;
+      h.frame_id = map_params.map_frame;
+      if (!localizer::mergeCells(*visual_map::ros_conversions::toMsg(features, &changed, h), &loc_map, &why))
+        skip("cells_refused_by_localizer");
+    }
+  };
+
+  auto process = [&](Pending& p)
+  {
+    if (p.image)
+      return processFrame(p);
+    if (o.extract_only)
+      return;
+    if (p.imu)
+    {
+      ardrone_ekf::ImuMeasurement imu;
+      ardrone_ekf::AccelMeasurement accel;
+      ardrone_ekf::fromMsg(*p.imu, &imu, &accel);
+      const auto& c = p.imu->angular_velocity_covariance;
+      bool known = c[0] != -1.0 && std::any_of(c.begin(), c.end(), [](double v) { return v != 0.0; });
+      if (known)
+        for (int i = 0; i < 9; ++i)
+          gyro_cov(i / 3, i % 3) = c[i];
+      ekf->process(imu);
+      ekf->process(accel);
+    }
+    else if (p.velocity)
+    {
+      ekf->process(ardrone_ekf::fromMsg(*p.velocity));
+      publishOdometry();
+    }
+    else if (p.sonar)
+    {
+      ekf->process(ardrone_ekf::fromMsg(*p.sonar));
+      if (!mapping)
+        return;
+      Eigen::Isometry3d T;
+      ardrone_ekf::FilterState s;
+      if (!poseAt(p.stamp_s, T_base_sonar, &T, &s))
+      {
+        ++sum.skipped["sonar_no_pose"];
+        return;
+      }
+      const visual_map::RangeSkip r =
+          elevation.insertRange(T, p.sonar->range, p.sonar->field_of_view, p.sonar->min_range, p.sonar->max_range);
+      if (r != visual_map::RangeSkip::kNone)
+        ++sum.skipped[std::string("sonar_") + visual_map::toString(r)];
+      else
+        ++sum.sonar_used;
+    }
+    else if (p.info)
+    {
+      try
+      {
+        camera = std::make_unique<visual_map::PinholeCamera>(visual_map::ros_conversions::cameraFromMsg(*p.info));
+      }
+      catch (const std::invalid_argument&)
+      {
+        ++sum.skipped["camera_info_refused"];
+      }
+      visual_map::CameraIntrinsics in;
+      std::string why;
+      if (localizer::fromMsg(*p.info, &in, &why) &&
+          !(have_intrinsics && in.fx == intrinsics.fx && in.fy == intrinsics.fy && in.cx == intrinsics.cx &&
+            in.cy == intrinsics.cy && in.distortion == intrinsics.distortion && in.width_px == intrinsics.width_px &&
+            in.height_px == intrinsics.height_px) &&
+          loc->setCamera(in, T_base_camera, &why))
+      {
+        intrinsics = in;
+        have_intrinsics = true;
+      }
+    }
+    else if (p.truth)
+    {
+      sum.has_truth = true;
+      write(kTruth, p.stamp_s, *p.truth);
+    }
+    else if (p.status)
+    {
+      write(kStatus, p.stamp_s, *p.status);
+      // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
+      const std::string& s = p.status->data;
+      const std::size_t at = s.find("target ");
+      int k = 0, m = 0;
+      if (at != std::string::npos && std::sscanf(s.c_str() + at, "target %d/%d", &k, &m) == 2 && m > 0)
+      {
+        status_total = m;
+        if (mapping && o.mapping_rounds > 0 && o.mapping_rounds < o.rounds &&
+            k > static_cast<double>(o.mapping_rounds) * m / o.rounds)
+        {
+          mapping = false;
+          sum.mapping_off_at_s = p.stamp_s;
+          log << "offline_process: mapping off after " << o.mapping_rounds << " round(s) (target " << k << "/" << m
+              << "): " << features.size() << " cells, " << texture.tileCount() << " tiles\n";
+        }
+      }
+    }
+  };
+
+  // The reading loop: messages in stamp order through a reorder window; frames extracted ahead.
+  std::priority_queue<std::shared_ptr<Pending>, std::vector<std::shared_ptr<Pending>>, Later> buffer;
+  std::size_t images_pending = 0;
+  double last_emitted = -std::numeric_limits<double>::infinity();
+  double newest_bag_time = -std::numeric_limits<double>::infinity();
+  std::uint64_t order = 0;
+  std::vector<std::string> topics = {kImage, kCameraInfo};
+  if (!o.extract_only)
+    topics.insert(topics.end(), {kImu, kVelocity, kSonar, kTruth, kStatus});
+  try
+  {
+    ExtractorPool pool(threads, ex_params.extractor, mask);
+    rosbag::View view(bag, rosbag::TopicQuery(topics));
+    auto it = view.begin();
+    // Read-ahead (extraction submitted as frames are read), decoupled from the reorder rule below so that
+    // which messages are dropped depends on the bag only, not on the pool size.
+    std::deque<std::shared_ptr<Pending>> ahead;
+    auto fill = [&]()
+    {
+      while (it != view.end() && (ahead.empty() || images_pending < lookahead))
+      {
+        const rosbag::MessageInstance& m = *it;
+        auto p = std::make_shared<Pending>();
+        p->topic = m.getTopic();
+        p->bag_time = m.getTime();
+        p->order = order++;
+        bool ok = true;
+        if (p->topic == kImage && (p->image = m.instantiate<sensor_msgs::Image>()))
+          p->stamp_s = p->image->header.stamp.toSec();
+        else if (p->topic == kImu && (p->imu = m.instantiate<sensor_msgs::Imu>()))
+          p->stamp_s = p->imu->header.stamp.toSec();
+        else if (p->topic == kVelocity && (p->velocity = m.instantiate<geometry_msgs::TwistWithCovarianceStamped>()))
+          p->stamp_s = p->velocity->header.stamp.toSec();
+        else if (p->topic == kSonar && (p->sonar = m.instantiate<sensor_msgs::Range>()))
+          p->stamp_s = p->sonar->header.stamp.toSec();
+        else if (p->topic == kCameraInfo && (p->info = m.instantiate<sensor_msgs::CameraInfo>()))
+          p->stamp_s = p->info->header.stamp.toSec();
+        else if (p->topic == kTruth && (p->truth = m.instantiate<nav_msgs::Odometry>()))
+          p->stamp_s = p->truth->header.stamp.toSec();
+        else if (p->topic == kStatus && (p->status = m.instantiate<std_msgs::String>()))
+          p->stamp_s = p->bag_time.toSec();
+        else
+          ok = false;
+        ++it;
+        ++sum.messages;
+        if (!ok)
+        {
+          ++sum.skipped["wrong_type_" + p->topic];
+          continue;
+        }
+        // A camera_info without a stamp applies from the start.
+        if (p->info && p->info->header.stamp.isZero())
+          p->stamp_s = -std::numeric_limits<double>::infinity();
+        if (p->image)
+        {
+          p->extraction = pool.submit(p->image);
+          ++images_pending;
+        }
+        ahead.push_back(p);
+      }
+    };
+    auto emit = [&](const std::shared_ptr<Pending>& p)
+    {
+      if (p->image)
+        --images_pending;
+      // Out of order: older than what this topic (or, across topics, the stream) has already delivered.
+      auto ls = last_stamp.find(p->topic);
+      if (p->stamp_s < last_emitted - 1e-9 || (ls != last_stamp.end() && p->stamp_s < ls->second))
+      {
+        ++sum.out_of_order[p->topic];
+        if (p->image)
+          p->extraction.wait();
+        return;
+      }
+      last_stamp[p->topic] = p->stamp_s;
+      if (std::isfinite(p->stamp_s))
+      {
+        if (last_emitted == -std::numeric_limits<double>::infinity())
+          sum.first_stamp_s = p->stamp_s;
+        last_emitted = p->stamp_s;
+        sum.last_stamp_s = p->stamp_s;
+      }
+      process(*p);
+      if (tty && p->image)
+      {
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() > 0.5 || sum.frames == total_frames)
+        {
+          last_progress = now;
+          const double el = std::chrono::duration<double>(now - wall0).count();
+          const double rate = el > 0.0 ? sum.frames / el : 0.0;
+          const double eta = rate > 0.0 ? (total_frames - std::min(total_frames, sum.frames)) / rate : 0.0;
+          std::fprintf(stderr, "\rframes %lu/%lu  %5.1f%%  %6.1f frames/s  ETA %s   ",
+                       static_cast<unsigned long>(sum.frames), static_cast<unsigned long>(total_frames),  // NOLINT
+                       100.0 * sum.frames / std::max<std::uint64_t>(1, total_frames), rate,
+                       formatDuration(eta).c_str());
+          std::fflush(stderr);
+        }
+      }
+    };
+    // Reorder rule: a message leaves the buffer once one read after it is kReorderWindowS newer (bag time).
+    for (;;)
+    {
+      fill();
+      if (ahead.empty())
+        break;
+      std::shared_ptr<Pending> p = ahead.front();
+      ahead.pop_front();
+      newest_bag_time = std::max(newest_bag_time, p->bag_time.toSec());
+      buffer.push(p);
+      while (!buffer.empty() && buffer.top()->stamp_s <= newest_bag_time - kReorderWindowS)
+      {
+        std::shared_ptr<Pending> q = buffer.top();
+        buffer.pop();
+        emit(q);
+      }
+    }
+    while (!buffer.empty())
+    {
+      std::shared_ptr<Pending> q = buffer.top();
+      buffer.pop();
+      emit(q);
+    }
+  }
+  catch (const OfflineError&)
+  {
+    cleanup_bag();
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    cleanup_bag();
+    if (tty)
+      std::fprintf(stderr, "\n");
+    throw OfflineError(kExitCorruptBag, "bag '" + o.bag + "' is truncated or corrupt after " +
+                                            std::to_string(sum.messages) + " messages (" + e.what() +
+                                            "); nothing was written");
+  }
+  if (tty)
+    std::fprintf(stderr, "\n");
+  (void)status_total;
+  sum.cells = features.size();
+  sum.tiles = texture.tileCount();
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (o.extract_only)
+    return sum;
+  if (sum.frames == sum.frames_refused)
+  {
+    cleanup_bag();
+    throw OfflineError(kExitNoImages, "no camera image of '" + o.bag + "' could be used (" +
+                                          std::to_string(sum.frames_refused) + " refused); nothing was written");
+  }
+
+  // Outputs: the map directory through a temporary directory swapped in whole; a good map is never replaced
+  // by a partial one.
+  out.close();
+  const std::string map_final = o.out_dir + "/map";
+  const std::string map_tmp = o.out_dir + "/.map.partial-" + tag;
+  const std::string map_old = o.out_dir + "/.map.old-" + tag;
+  try
+  {
+    fs::remove_all(map_tmp, ec);
+    visual_map::saveMapDirectory(map_tmp, texture, features, elevation);
+    const std::string summary = sum.json();
+    visual_map::writeFileAtomically(o.out_dir + "/offline_summary.json",
+                                    std::vector<std::uint8_t>(summary.begin(), summary.end()));
+    if (fs::exists(map_final))
+      fs::rename(map_final, map_old);
+    fs::rename(map_tmp, map_final);
+    fs::remove_all(map_old, ec);
+  }
+  catch (const std::exception& e)
+  {
+    fs::remove_all(map_tmp, ec);
+    if (!fs::exists(map_final) && fs::exists(map_old))
+      fs::rename(map_old, map_final, ec);
+    cleanup_bag();
+    throw OfflineError(kExitOutput, std::string("writing the maps: ") + e.what());
+  }
+
+  // Metrics against ground truth with the live tools' code (localizer's round_errors on the estimates bag).
+  int metrics_rc = 0;
+  if (sum.has_truth)
+  {
+    std::vector<std::string> argv;
+    if (o.metrics_command.empty())
+      argv = {"rosrun", "localizer", "round_errors"};
+    else
+      argv = {o.metrics_command};
+    const std::string metrics = o.out_dir + "/metrics.json";
+    fs::remove(metrics, ec);
+    argv.insert(argv.end(),
+                {est_bag_path, "--rounds", std::to_string(o.rounds), "--out", metrics, "--label", "offline"});
+    std::fflush(stdout);
+    metrics_rc = runCommand(argv);
+  }
+  else
+    log << "offline_process: no " << kTruth << " in the bag: no metrics.json\n";
+  if (o.output_bag.empty())
+    fs::remove(est_bag_path, ec);
+  else
+  {
+    fs::rename(est_bag_path, o.output_bag, ec);
+    if (ec)
+      throw OfflineError(kExitOutput, "cannot rename the output bag to '" + o.output_bag + "': " + ec.message());
+  }
+  if (metrics_rc != 0)
+    throw OfflineError(kExitMetrics, "maps written to " + map_final + ", but the metrics (round_errors) failed");
+  return sum;
+}
+
+}  // namespace ardrone_tools
