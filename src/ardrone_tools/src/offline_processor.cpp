@@ -72,8 +72,6 @@ const std::string kImage = "/ardrone/bottom/image_raw";
 const std::string kCameraInfo = "/ardrone/bottom/camera_info";
 const std::string kTruth = "/ground_truth/odometry";
 const std::string kStatus = "/autopilot/status";
-// How far (bag time) messages are held to be put in stamp order across topics.
-constexpr double kReorderWindowS = 0.5;
 
 // One frame's extraction, done by a worker: the features and the RGB image for the texture map.
 struct Extraction
@@ -305,6 +303,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   const auto wall0 = std::chrono::steady_clock::now();
   if (o.bag.empty() || o.out_dir.empty())
     throw OfflineError(kExitUsage, "--bag and --out are required");
+  if (!(o.reorder_window_s >= 0.0))
+    throw OfflineError(kExitUsage, "--reorder-window must be >= 0 s");
   if (o.rounds < 1 || o.mapping_rounds < 0)
     throw OfflineError(kExitUsage, "--rounds must be >= 1 and --mapping-rounds >= 0");
   std::error_code ec;
@@ -881,7 +881,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         }
       }
     };
-    // Reorder rule: a message leaves the buffer once one read after it is kReorderWindowS newer (bag time).
+    // Reorder rule: a message leaves the buffer once one read after it is reorder_window_s newer (bag time).
     for (;;)
     {
       fill();
@@ -891,7 +891,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       ahead.pop_front();
       newest_bag_time = std::max(newest_bag_time, p->bag_time.toSec());
       buffer.push(p);
-      while (!buffer.empty() && buffer.top()->stamp_s <= newest_bag_time - kReorderWindowS)
+      while (!buffer.empty() && buffer.top()->stamp_s <= newest_bag_time - o.reorder_window_s)
       {
         std::shared_ptr<Pending> q = buffer.top();
         buffer.pop();

@@ -17,17 +17,18 @@ namespace ardrone_tools
 // the outputs do not depend on thread timing.
 struct OfflineOptions
 {
-  std::string bag;            // input bag
-  std::string out_dir;        // OUT/map/, OUT/metrics.json, OUT/offline_summary.json
-  std::string config_dir;     // ekf.yaml, visual_map.yaml, localizer.yaml, frames.yaml
-  std::string map_dir;        // map directory loaded at start ("" = start empty)
-  bool mapping = true;        // update the maps (from the start)
-  bool localization = true;   // the EKF fuses the localizer's fixes
-  std::string output_bag;     // estimates for rviz ("" = none; a temporary one is used for the metrics)
-  int rounds = 1;             // rounds of the flight (metrics per round; mapping switch)
-  int mapping_rounds = 1;     // mapping off once this many rounds are flown (0 = never), as sim.launch
-  int threads = 0;            // extraction workers (0 = the machine's cores)
-  bool extract_only = false;  // only the extraction of every frame (the benchmark's reference)
+  std::string bag;                // input bag
+  std::string out_dir;            // OUT/map/, OUT/metrics.json, OUT/offline_summary.json
+  std::string config_dir;         // ekf.yaml, visual_map.yaml, localizer.yaml, frames.yaml
+  std::string map_dir;            // map directory loaded at start ("" = start empty)
+  bool mapping = true;            // update the maps (from the start)
+  bool localization = true;       // the EKF fuses the localizer's fixes
+  std::string output_bag;         // estimates for rviz ("" = none; a temporary one is used for the metrics)
+  int rounds = 1;                 // rounds of the flight (metrics per round; mapping switch)
+  int mapping_rounds = 1;         // mapping off once this many rounds are flown (0 = never), as sim.launch
+  int threads = 0;                // extraction workers (0 = the machine's cores)
+  double reorder_window_s = 5.0;  // bag time a message is held to be put in stamp order across topics
+  bool extract_only = false;      // only the extraction of every frame (the benchmark's reference)
   bool has_initial_pose = false;
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal

@@ -12,7 +12,8 @@ namespace
 const char kUsage[] =
     "usage: offline_process --bag FILE --out DIR [--config-dir DIR] [--map DIR] [--mapping on|off]\n"
     "                       [--localization on|off] [--output-bag FILE] [--rounds N] [--mapping-rounds N]\n"
-    "                       [--initial-pose X,Y,Z,YAW] [--threads N] [--extract-only] [--no-progress]\n"
+    "                       [--initial-pose X,Y,Z,YAW] [--threads N] [--reorder-window S] [--extract-only]\n           "
+    "            [--no-progress]\n"
     "Writes DIR/map/ (the live mapper's map directory), DIR/offline_summary.json and, when the bag has\n"
     "/ground_truth/odometry, DIR/metrics.json (localizer's round_errors, label 'offline').\n"
     "Exit codes: 0 ok, 1 usage or configuration, 2 no bag, 3 corrupt or truncated bag, 4 no usable\n"
@@ -95,6 +96,17 @@ int main(int argc, char** argv)
         return ardrone_tools::kExitUsage;
       }
       o.has_initial_pose = true;
+    }
+    else if (a == "--reorder-window")
+    {
+      const std::string v = value();
+      char* end = nullptr;
+      o.reorder_window_s = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0')
+      {
+        std::cerr << "offline_process: --reorder-window needs seconds, got '" << v << "'\n";
+        return ardrone_tools::kExitUsage;
+      }
     }
     else if (a == "--extract-only")
       o.extract_only = true;

@@ -126,6 +126,7 @@ ardrone_tools::OfflineOptions options(const std::string& bag, const std::string&
   o.out_dir = out;
   o.config_dir = ARDRONE_TOOLS_CONFIG_DIR;
   o.threads = 2;
+  o.reorder_window_s = 0.5;  // the bags are seconds long; their late messages are 1 s late
   o.progress = false;
   o.has_initial_pose = true;
   o.initial_pose = {0.0, 0.0, 0.8, 0.0};
