@@ -65,13 +65,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const std::string kImu = "/ardrone/imu";
-const std::string kVelocity = "/ardrone/velocity";
-const std::string kSonar = "/ardrone/sonar";
-const std::string kImage = "/ardrone/bottom/image_raw";
-const std::string kCameraInfo = "/ardrone/bottom/camera_info";
-const std::string kTruth = "/ground_truth/odometry";
-const std::string kStatus = "/autopilot/status";
+constexpr char kImu[] = "/ardrone/imu";
+constexpr char kVelocity[] = "/ardrone/velocity";
+constexpr char kSonar[] = "/ardrone/sonar";
+constexpr char kImage[] = "/ardrone/bottom/image_raw";
+constexpr char kCameraInfo[] = "/ardrone/bottom/camera_info";
+constexpr char kTruth[] = "/ground_truth/odometry";
+constexpr char kStatus[] = "/autopilot/status";
 
 // One frame's extraction, done by a worker: the features and the RGB image for the texture map.
 struct Extraction
@@ -232,8 +232,8 @@ std::string jsonNumber(double v)
 std::string formatDuration(double s)
 {
   char buf[32];
-  const long t = std::lround(std::max(0.0, s));
-  std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
+  const int64_t t = std::llround(std::max(0.0, s));
+  std::snprintf(buf, sizeof(buf), "%dm%02ds", static_cast<int>(t / 60), static_cast<int>(t % 60));
   return buf;
 }
 
@@ -990,6 +990,6 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   if (metrics_rc != 0)
     throw OfflineError(kExitMetrics, "maps written to " + map_final + ", but the metrics (round_errors) failed");
   return sum;
-}
+}  // NOLINT(readability/fn_size)
 
 }  // namespace ardrone_tools

@@ -53,7 +53,7 @@ int main(int argc, char** argv)
     {
       const std::string v = value();
       char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
+      const long n = std::strtol(v.c_str(), &end, 10);  // NOLINT(runtime/int)
       if (end == v.c_str() || *end != '\0')
       {
         std::cerr << "offline_process: " << a << " needs a whole number, got '" << v << "'\n";
@@ -132,7 +132,8 @@ int main(int argc, char** argv)
     std::uint64_t late = 0;
     for (const auto& kv : s.out_of_order)
       late += kv.second;
-    std::printf("offline_process: %lu frames (%lu refused), %lu keypoints in %.2f s wall", (unsigned long)s.frames,
+    std::printf("offline_process: %lu frames (%lu refused), %lu keypoints in %.2f s wall",
+                (unsigned long)s.frames,                                                 // NOLINT
                 (unsigned long)s.frames_refused, (unsigned long)s.keypoints, s.wall_s);  // NOLINT
     if (!o.extract_only)
       std::printf(
