@@ -18,17 +18,20 @@
   <depend>ardrone_autopilot</depend>
   <depend>ardrone_common</depend>
   <depend>ardrone_ekf</depend>
+  <depend>ardrone_msgs</depend>
   <depend>ardrone_sim</depend>
+  <depend>cv_bridge</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
+  <depend>localizer</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>visual_map</depend>
   <depend>yaml-cpp</depend>
 
-  <exec_depend>ardrone_msgs</exec_depend>
   <exec_depend>catkin</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>genpy</exec_depend>
@@ -39,7 +42,6 @@
   <exec_depend>roslib</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosservice</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
 
   <test_depend>ardrone_driver</test_depend>

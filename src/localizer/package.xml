@@ -35,7 +35,6 @@
   <test_depend>ardrone_autopilot</test_depend>
   <test_depend>ardrone_ekf</test_depend>
   <test_depend>ardrone_sim</test_depend>
-  <test_depend>ardrone_tools</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
