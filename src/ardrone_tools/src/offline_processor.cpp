@@ -477,8 +477,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   if (ec)
     throw OfflineError(kExitOutput, "cannot create '" + o.out_dir + "': " + ec.message());
   const std::string tag = std::to_string(getpid());
-  const std::string est_bag_path =
-      o.output_bag.empty() ? o.out_dir + "/.estimates-" + tag + ".bag" : o.output_bag + ".partial-" + tag;
+  // The estimates bag is always written in the output directory, beside the run_summary.json that round_errors
+  // reads, and moved to --output-bag at the end.
+  const std::string est_bag_path = o.out_dir + "/.estimates-" + tag + ".bag";
   rosbag::Bag out;
   if (!o.extract_only)
   {
@@ -993,6 +994,13 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   else
   {
     fs::rename(est_bag_path, o.output_bag, ec);
+    if (ec)  // another file system: copy, then remove the temporary
+    {
+      ec.clear();
+      fs::copy_file(est_bag_path, o.output_bag, fs::copy_options::overwrite_existing, ec);
+      if (!ec)
+        fs::remove(est_bag_path, ec);
+    }
     if (ec)
       throw OfflineError(kExitOutput, "cannot rename the output bag to '" + o.output_bag + "': " + ec.message());
   }
