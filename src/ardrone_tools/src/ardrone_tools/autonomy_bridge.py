@@ -84,7 +84,7 @@ OUTPUT_CLASSES = {
 AUTONOMY_GRAVITY = 9.8
 UNKNOWN_VARIANCE = 1e6
 
-# Major control states (ardrone_protocol.md 4.4) in which the motors turn.
+# Major control states (docs/PROTOCOL.md §4.4) in which the motors turn.
 _AIRBORNE_STATES = (3, 4, 6, 7, 8, 9)
 
 DEFAULTS = {
