@@ -48,7 +48,10 @@ add_library(${PROJECT_NAME}_core
   src/rigid_fit.cpp
   src/translation_ransac.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${visual_map_LIBRARIES} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES})
+# visual_map_LIBRARIES also holds its ROS layer (and ardrone_common's): the core links visual_map_core alone.
+set(LOCALIZER_VISUAL_MAP_CORE ${visual_map_LIBRARIES})
+list(FILTER LOCALIZER_VISUAL_MAP_CORE INCLUDE REGEX "visual_map_core")
+target_link_libraries(${PROJECT_NAME}_core ${LOCALIZER_VISUAL_MAP_CORE} ${ardrone_common_CORE_LIBRARIES} ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${LOCALIZER_WARNINGS})
 
 # ROS layer: conversions, parameter reader, the wrapper class shared by node and nodelet.
