@@ -1,5 +1,6 @@
 """The bag round trip: a short simulator flight recorded by sim.launch (its run.bag, the live EKF's
-estimates in it), played back through bag.launch with the EKF; the replayed EKF's error against the
+estimates in it), played back through bag.launch (at the recorded rate, so that the
+maps built during the replay leave the EKF its CPU) with the EKF; the replayed EKF's error against the
 recorded ground truth must match the live one's within tolerance. Both dead-reckon
 (localization:=false): with the localizer in the loop the fixes depend on which frames a loaded
 machine gets through in time, live and in the replay alike, so the two runs would differ. When the live run left a map
@@ -31,7 +32,7 @@ def live_run(tmp_path_factory):
 
 def replay(bag, results, mapping):
     code, out, wall = roslaunch(os.path.join(LAUNCH, "bag.launch"),
-                                {"bag": bag, "results": results, "rate": "2", "localization": "false",
+                                {"bag": bag, "results": results, "rate": "1", "localization": "false",
                                  "mapping": "true" if mapping else "false"}, timeout_s=240)
     assert code == 0, out[-4000:]
     summary = load_json(os.path.join(results, "bag_summary.json"))
