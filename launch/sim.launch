@@ -17,7 +17,7 @@
   <arg name="flight" default="eight" doc="flight name under config/flights/"/>
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
-  <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
+  <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up. Above 1 on a loaded machine the EKF and rosbag record may lose navdata and the extractor frames: RESULTS/run_summary.json (pipeline: frames_dropped, messages_dropped) says whether the run was clean. 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands"/>
   <arg name="emulate_protocol" default="false"
        doc="true: ardrone_emulator's protocol emulator + the real ardrone_driver_node instead of ardrone_sim_node (wall clock: speed is ignored)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>

@@ -3,7 +3,10 @@ estimates in it), played back through bag.launch (at the recorded rate, so that 
 maps built during the replay leave the EKF its CPU) with the EKF; the replayed EKF's error against the
 recorded ground truth must match the live one's within tolerance. Both dead-reckon
 (localization:=false): with the localizer in the loop the fixes depend on which frames a loaded
-machine gets through in time, live and in the replay alike, so the two runs would differ. When the live run left a map
+machine gets through in time, live and in the replay alike, so the two runs would differ. The live
+run flies at speed 1: faster than real time on a loaded machine the EKF and rosbag record lose
+navdata (seq gaps), and a filter that missed messages is not the one the bag replays; both runs
+must report no sensor message lost. When the live run left a map
 (sim.launch with visual_map), the replay rebuilds it and the two texture maps must agree. The same
 flight rewritten as ardrone_autonomy would have recorded it goes through bag.launch too."""
 import os
@@ -21,12 +24,15 @@ from ardrone_tools.run_metrics import bag_metrics
 def live_run(tmp_path_factory):
     live_dir = str(tmp_path_factory.mktemp("live"))
     code, out, wall = roslaunch(os.path.join(LAUNCH, "sim.launch"),
-                                {"flight_file": os.path.join(DATA, "short_leg.yaml"), "speed": "4",
+                                {"flight_file": os.path.join(DATA, "short_leg.yaml"), "speed": "1",
                                  "localization": "false", "results": live_dir}, timeout_s=240)
     assert code == 0, out[-4000:]
     ok, message, counts = bag_state(os.path.join(live_dir, "run.bag"))
     assert ok, message
     assert counts.get("/ardrone/bottom/image_raw", 0) > 100, counts  # what mapping will need
+    pipeline = load_json(os.path.join(live_dir, "run_summary.json"))["pipeline"]
+    assert pipeline["nodes"].get("ardrone_ekf: filter", {}).get("messages_dropped") == 0, \
+        ("the live EKF lost sensor messages: its errors are not the bag's", pipeline)
     return live_dir, bag_metrics(os.path.join(live_dir, "run.bag"))["ekf"]
 
 
@@ -37,6 +43,7 @@ def replay(bag, results, mapping):
     assert code == 0, out[-4000:]
     summary = load_json(os.path.join(results, "bag_summary.json"))
     assert summary["outcome"] == "success", summary
+    assert summary["pipeline"]["messages_dropped"] == 0, ("the replayed EKF lost sensor messages", summary["pipeline"])
     return summary, load_json(os.path.join(results, "metrics.json"))
 
 

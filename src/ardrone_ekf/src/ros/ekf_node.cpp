@@ -56,15 +56,22 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   odom_filter_ = std::make_unique<Estimator>(odom_params);
   gyro_cov_ = Eigen::Matrix3d::Identity() * config_.ekf.gyro_noise_radps * config_.ekf.gyro_noise_radps * 200.0;
 
-  odom_pub_ = private_nh_.advertise<nav_msgs::Odometry>("odometry", 50);
-  surface_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("surface_height", 10);
-  imu_sub_ = nh_.subscribe("ardrone/imu", 100, &EkfNode::imuCallback, this, ros::TransportHints().tcpNoDelay());
-  velocity_sub_ =
-      nh_.subscribe("ardrone/velocity", 100, &EkfNode::velocityCallback, this, ros::TransportHints().tcpNoDelay());
-  sonar_sub_ = nh_.subscribe("ardrone/sonar", 20, &EkfNode::sonarCallback, this, ros::TransportHints().tcpNoDelay());
+  // Queues that hold seconds of input, not milliseconds: the simulator runs faster than real time
+  // (200 Hz navdata at speed 4 is 800 messages a second) and a node starved of CPU for a moment
+  // must catch up rather than lose measurements; what is lost anyway is counted (seq gaps).
+  constexpr std::uint32_t kFastQueue = 2000;  // imu, velocity, odometry: 200 Hz sources
+  constexpr std::uint32_t kSlowQueue = 200;   // sonar (25 Hz), fixes (camera rate)
+  odom_pub_ = private_nh_.advertise<nav_msgs::Odometry>("odometry", kFastQueue);
+  surface_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("surface_height", kSlowQueue);
+  imu_sub_ = nh_.subscribe("ardrone/imu", kFastQueue, &EkfNode::imuCallback, this, ros::TransportHints().tcpNoDelay());
+  velocity_sub_ = nh_.subscribe("ardrone/velocity", kFastQueue, &EkfNode::velocityCallback, this,
+                                ros::TransportHints().tcpNoDelay());
+  sonar_sub_ =
+      nh_.subscribe("ardrone/sonar", kSlowQueue, &EkfNode::sonarCallback, this, ros::TransportHints().tcpNoDelay());
   if (config_.node.localization)
   {
-    pose_sub_ = nh_.subscribe("localizer/pose", 10, &EkfNode::poseCallback, this, ros::TransportHints().tcpNoDelay());
+    pose_sub_ =
+        nh_.subscribe("localizer/pose", kSlowQueue, &EkfNode::poseCallback, this, ros::TransportHints().tcpNoDelay());
   }
   reset_srv_ = private_nh_.advertiseService("reset", &EkfNode::resetService, this);
   set_pose_srv_ = private_nh_.advertiseService("set_pose", &EkfNode::setPoseService, this);
@@ -110,8 +117,14 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
                  config_.node.publish_rate_hz > 0.0 ? "on a timer" : "at the velocity rate");
 }
 
-void EkfNode::arrived(InputMonitor& monitor)
+void EkfNode::arrived(InputMonitor& monitor, std::uint32_t seq)
 {
+  // A sequence that stands still (publishers that leave seq at 0) or restarts is not a gap.
+  if (monitor.messages > 0 && seq > monitor.last_seq + 1)
+  {
+    monitor.missing += seq - monitor.last_seq - 1;
+  }
+  monitor.last_seq = seq;
   ++monitor.messages;
   monitor.last_arrival = ros::Time::now();
 }
@@ -161,7 +174,7 @@ void EkfNode::process(const Measurement& m, bool dead_reckoning_too)
 
 void EkfNode::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
 {
-  arrived(imu_monitor_);
+  arrived(imu_monitor_, msg->header.seq);
   if (msg->header.frame_id != config_.node.base_frame)
   {
     ROS_WARN_ONCE_NAMED("ardrone_ekf.imu", "/ardrone/imu is in frame '%s', expected '%s': used as if in '%s'",
@@ -183,7 +196,7 @@ void EkfNode::imuCallback(const sensor_msgs::Imu::ConstPtr& msg)
 
 void EkfNode::velocityCallback(const geometry_msgs::TwistWithCovarianceStamped::ConstPtr& msg)
 {
-  arrived(velocity_monitor_);
+  arrived(velocity_monitor_, msg->header.seq);
   if (msg->header.frame_id != config_.node.base_frame)
   {
     ROS_WARN_ONCE_NAMED("ardrone_ekf.velocity", "/ardrone/velocity is in frame '%s', expected '%s': used as if in '%s'",
@@ -198,7 +211,7 @@ void EkfNode::velocityCallback(const geometry_msgs::TwistWithCovarianceStamped::
 
 void EkfNode::sonarCallback(const sensor_msgs::Range::ConstPtr& msg)
 {
-  arrived(sonar_monitor_);
+  arrived(sonar_monitor_, msg->header.seq);
   resolveSonarMount(msg->header.frame_id);
   process(fromMsg(*msg), true);
   if (map_filter_->started())
@@ -216,7 +229,7 @@ void EkfNode::sonarCallback(const sensor_msgs::Range::ConstPtr& msg)
 
 void EkfNode::poseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg)
 {
-  arrived(pose_monitor_);
+  arrived(pose_monitor_, msg->header.seq);
   if (msg->header.frame_id != config_.node.map_frame)
   {
     ROS_WARN_THROTTLE_NAMED(kLogPeriodS, "ardrone_ekf.pose", "fix in frame '%s' refused: fixes must be in '%s'",
@@ -406,6 +419,7 @@ void EkfNode::reportInput(diagnostic_updater::DiagnosticStatusWrapper& stat, con
   }
   stat.add("rate (Hz)", monitor.rate_hz);
   stat.add("received", stats.received);
+  stat.add("missing (seq gaps)", monitor.missing);
   stat.add("applied", stats.applied);
   stat.add("applied late", stats.late);
   stat.add("rejected", stats.rejected);
@@ -439,6 +453,9 @@ void EkfNode::reportFilter(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("re-anchored on fixes", map_filter_->reanchors());
   stat.add("resets (all)", resets_);
   stat.add("gaps coasted", map_filter_->gaps());
+  // The run supervisor's key for work lost before it was done (with frames_dropped / frames_late).
+  stat.add("messages_dropped",
+           imu_monitor_.missing + velocity_monitor_.missing + sonar_monitor_.missing + pose_monitor_.missing);
 }
 
 }  // namespace ardrone_ekf

@@ -48,18 +48,24 @@ SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     ROS_WARN_NAMED("clock", "ardrone_sim: /use_sim_time is not true; other nodes will not follow the simulated clock");
   }
 
+  // Outgoing queues hold seconds of data: faster than real time (speed 4: 800 navdata messages a
+  // second) a subscriber starved of CPU for a moment (the EKF, rosbag record) must catch up, not
+  // lose messages. Subscribers count what is lost anyway from header.seq.
+  constexpr std::uint32_t kFastQueue = 2000;  // 200 Hz topics
+  constexpr std::uint32_t kSlowQueue = 200;   // sonar
+  constexpr std::uint32_t kImageQueue = 30;   // camera frames
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  navdata_pub_ = nh_.advertise<ardrone_msgs::Navdata>("ardrone/navdata", 50);
-  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("ardrone/imu", 50);
-  velocity_pub_ = nh_.advertise<geometry_msgs::TwistWithCovarianceStamped>("ardrone/velocity", 50);
-  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("ardrone/sonar", 10);
+  navdata_pub_ = nh_.advertise<ardrone_msgs::Navdata>("ardrone/navdata", kFastQueue);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("ardrone/imu", kFastQueue);
+  velocity_pub_ = nh_.advertise<geometry_msgs::TwistWithCovarianceStamped>("ardrone/velocity", kFastQueue);
+  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("ardrone/sonar", kSlowQueue);
   if (config_.sim.sensors.drone_model == 2)
   {
-    mag_pub_ = nh_.advertise<sensor_msgs::MagneticField>("ardrone/mag", 50);
+    mag_pub_ = nh_.advertise<sensor_msgs::MagneticField>("ardrone/mag", kFastQueue);
   }
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odometry", 50);
-  bottom_pub_ = image_transport_.advertiseCamera("ardrone/bottom/image_raw", 5);
-  front_pub_ = image_transport_.advertiseCamera("ardrone/front/image_raw", 5);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odometry", kFastQueue);
+  bottom_pub_ = image_transport_.advertiseCamera("ardrone/bottom/image_raw", kImageQueue);
+  front_pub_ = image_transport_.advertiseCamera("ardrone/front/image_raw", kImageQueue);
 
   subscribers_.push_back(nh_.subscribe("cmd_vel", 10, &SimNode::cmdVelCallback, this));
   subscribers_.push_back(nh_.subscribe<std_msgs::Empty>(

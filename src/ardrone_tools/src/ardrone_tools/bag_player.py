@@ -59,6 +59,7 @@ from ardrone_tools.autonomy_io import convert_bag
 from ardrone_tools.bag_check import bag_state
 from ardrone_tools.bag_inspect import TRUTH_TOPIC, inspect_bag
 from ardrone_tools.run_metrics import bag_metrics, write_json
+from ardrone_tools.run_supervisor import PipelineMonitor
 
 PARAMS = {
     "bag": (str, ""),
@@ -215,6 +216,8 @@ class BagPlayer(object):
         self.converted = None
         self.master = rosgraph.Master(rospy.get_name())
         self.recorder_name = rospy.get_namespace().rstrip("/") + "/" + rospy.get_name().split("/")[-1] + "_recorder"
+        # What the replayed stack lost (frames dropped, sensor messages missing), as in run_summary.json.
+        self.pipeline = PipelineMonitor("/diagnostics")
 
     def write_summary(self):
         write_json(self.summary, os.path.join(self.results, "bag_summary.json"))
@@ -394,7 +397,7 @@ class BagPlayer(object):
         run_bag = os.path.join(self.results, "run.bag")
         bag_ok, bag_message, counts = bag_state(run_bag)
         self.summary.update({"outcome": outcome, "run_bag_ok": bag_ok, "run_bag": bag_message,
-                             "recorded": counts})
+                             "recorded": counts, "pipeline": self.pipeline.section()})
         if outcome in ("success", "map_not_saved") and bag_ok:
             metrics = bag_metrics(run_bag)
             metrics.update({"source_bag": os.path.abspath(self.p["bag"]), "format": report["format"],

@@ -138,8 +138,9 @@ def pipeline_verdict(pipeline):
     if not pipeline.get("clean", False):
         worst = ", ".join("%s: %s" % (name, values) for name, values in sorted(pipeline.get("nodes", {}).items())
                           if any(values.values()))
-        return False, "the pipeline dropped %d and was late on %d frames (%s)" % (
-            pipeline.get("frames_dropped", 0), pipeline.get("frames_late", 0), worst)
+        return False, "the pipeline dropped %d and was late on %d frames and lost %d sensor messages (%s)" % (
+            pipeline.get("frames_dropped", 0), pipeline.get("frames_late", 0), pipeline.get("messages_dropped", 0),
+            worst)
     return True, "no frame dropped or late (%d nodes reporting)" % pipeline["reporting_nodes"]
 
 

@@ -18,12 +18,14 @@ Private parameters (all checked; unknown ones are warned about):
   ~summary (str)          JSON file for the run summary ('' = none)
   ~diagnostics_topic (str) diagnostic_msgs/DiagnosticArray: every status carrying the pipeline's
                           keys frames_dropped / frames_late (the feature extractor, the mapper, the
-                          localizer) goes into the summary's "pipeline" section ('' = none)
+                          localizer) or messages_dropped (the EKF: sensor messages missing from
+                          their seq sequence) goes into the summary's "pipeline" section ('' = none)
 
-The summary's "pipeline" section: per node the last frames_dropped and frames_late it reported,
-frames_dropped = the largest count of camera frames any node never received, frames_late = the sum,
-and clean = both are 0. Figures of a run that is not clean depend on how loaded the machine was;
-the experiment tools (localizer's round_errors, localization_experiment) mark or refuse them.
+The summary's "pipeline" section: per node the last frames_dropped, frames_late and
+messages_dropped it reported, frames_dropped = the largest count of camera frames any node never
+received, frames_late = the sum, messages_dropped = the sum, and clean = all three are 0. Figures
+of a run that is not clean depend on how loaded the machine was; the experiment tools (localizer's
+round_errors, localization_experiment) mark or refuse them.
 """
 import json
 import os
@@ -56,15 +58,42 @@ PARAMS = {
     "diagnostics_topic": (str, "/diagnostics"),
 }
 
-PIPELINE_KEYS = ("frames_dropped", "frames_late")
+PIPELINE_KEYS = ("frames_dropped", "frames_late", "messages_dropped")
 
 
 def pipeline_section(reports):
     """The summary's pipeline section from {status name: {key: int}} (see the module's doc)."""
     dropped = max([r.get("frames_dropped", 0) for r in reports.values()] or [0])
     late = sum(r.get("frames_late", 0) for r in reports.values())
-    return {"nodes": reports, "frames_dropped": dropped, "frames_late": late,
-            "clean": dropped == 0 and late == 0, "reporting_nodes": len(reports)}
+    messages = sum(r.get("messages_dropped", 0) for r in reports.values())
+    return {"nodes": reports, "frames_dropped": dropped, "frames_late": late, "messages_dropped": messages,
+            "clean": dropped == 0 and late == 0 and messages == 0, "reporting_nodes": len(reports)}
+
+
+class PipelineMonitor(object):
+    """Collects the pipeline keys from a diagnostics topic: {status name: {key: int}}, the last
+    values each status reported. Used by this supervisor and by bag_player."""
+
+    def __init__(self, topic):
+        self.reports = {}
+        if topic:
+            rospy.Subscriber(topic, DiagnosticArray, self.on_diagnostics, queue_size=20)
+
+    def on_diagnostics(self, msg):
+        for status in msg.status:
+            values = {}
+            for kv in status.values:
+                if kv.key in PIPELINE_KEYS:
+                    try:
+                        values[kv.key] = int(float(kv.value))
+                    except ValueError:
+                        rospy.logwarn_throttle(10.0, "pipeline: %s reports %s = %r, not a count",
+                                               status.name, kv.key, kv.value)
+            if values:
+                self.reports[status.name] = values
+
+    def section(self):
+        return pipeline_section(dict(self.reports))
 
 
 def read_params():
@@ -107,9 +136,7 @@ class RunSupervisor(object):
         self.start_pub = rospy.Publisher(self.p["start_topic"], Empty, queue_size=1, latch=True)
         rospy.Subscriber(self.p["done_topic"], Bool, self.on_done, queue_size=1)
         rospy.Subscriber(self.p["status_topic"], String, self.on_status, queue_size=10)
-        self.pipeline = {}
-        if self.p["diagnostics_topic"]:
-            rospy.Subscriber(self.p["diagnostics_topic"], DiagnosticArray, self.on_diagnostics, queue_size=20)
+        self.pipeline = PipelineMonitor(self.p["diagnostics_topic"])
         self.master = rosgraph.Master(rospy.get_name())
 
     def on_done(self, msg):
@@ -119,19 +146,6 @@ class RunSupervisor(object):
 
     def on_status(self, msg):
         self.status = msg.data
-
-    def on_diagnostics(self, msg):
-        for status in msg.status:
-            values = {}
-            for kv in status.values:
-                if kv.key in PIPELINE_KEYS:
-                    try:
-                        values[kv.key] = int(float(kv.value))
-                    except ValueError:
-                        rospy.logwarn_throttle(10.0, "run_supervisor: %s reports %s = %r, not a count",
-                                               status.name, kv.key, kv.value)
-            if values:
-                self.pipeline[status.name] = values
 
     def start_recorder(self):
         bag = self.p["bag"]
@@ -209,12 +223,13 @@ class RunSupervisor(object):
             "bag_ok": bag_ok,
             "bag_message": bag_message,
             "message_counts": counts,
-            "pipeline": pipeline_section(dict(self.pipeline)),
+            "pipeline": self.pipeline.section(),
         }
         if not summary["pipeline"]["clean"]:
-            rospy.logwarn("run_supervisor: the pipeline dropped %d and was late on %d frames: this run's figures "
-                          "depend on the machine's load", summary["pipeline"]["frames_dropped"],
-                          summary["pipeline"]["frames_late"])
+            rospy.logwarn("run_supervisor: the pipeline dropped %d and was late on %d frames and lost %d sensor "
+                          "messages: this run's figures depend on the machine's load",
+                          summary["pipeline"]["frames_dropped"], summary["pipeline"]["frames_late"],
+                          summary["pipeline"]["messages_dropped"])
         if self.p["summary"]:
             os.makedirs(os.path.dirname(os.path.abspath(self.p["summary"])), exist_ok=True)
             tmp = self.p["summary"] + ".tmp"

@@ -45,6 +45,11 @@ def test_pipeline_verdict_refuses_dropped_late_and_unknown():
     assert not ok and "dropped 5" in why
     late = pipeline_section({"a": {"frames_dropped": 0, "frames_late": 1}, "b": {"frames_late": 2}})
     assert late["frames_late"] == 3 and not run_analysis.pipeline_verdict(late)[0]
+    # The EKF's lost sensor messages (seq gaps) make a run unclean too.
+    lost = pipeline_section({"extractor": {"frames_dropped": 0, "frames_late": 0}, "ekf": {"messages_dropped": 4}})
+    assert lost["messages_dropped"] == 4 and not lost["clean"]
+    ok, why = run_analysis.pipeline_verdict(lost)
+    assert not ok and "lost 4 sensor messages" in why
     assert not run_analysis.pipeline_verdict(None)[0]
     assert not run_analysis.pipeline_verdict(pipeline_section({}))[0]
 

@@ -3,7 +3,6 @@ import json
 import os
 import socket
 import subprocess
-import time
 
 from ardrone_tools.bag_check import bag_state
 
@@ -19,13 +18,12 @@ def free_port():
 def test_launch_ends_by_itself_with_a_complete_bag(tmp_path):
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
-    start = time.time()
+    # Ending by itself is the event under test: a launch that waits for a Ctrl-C never returns and
+    # the generous timeout (not a speed limit: a loaded machine is slow) turns that into a failure.
     proc = subprocess.run(["roslaunch", "-p", str(port), os.path.join(HERE, "..", "ros", "supervisor.launch"),
-                           "results:=%s" % tmp_path], env=env, timeout=120, stdout=subprocess.PIPE,
+                           "results:=%s" % tmp_path], env=env, timeout=240, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - start
     assert proc.returncode == 0, proc.stdout[-3000:]
-    assert wall < 60.0, "the launch took %.1f s" % wall
     bag = str(tmp_path / "run.bag")
     ok, message, counts = bag_state(bag)
     assert ok, message

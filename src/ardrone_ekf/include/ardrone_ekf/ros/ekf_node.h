@@ -41,6 +41,10 @@ private:
   {
     std::uint64_t messages = 0;
     std::uint64_t messages_at_last_report = 0;
+    // Messages missing from the publisher's header.seq sequence: lost upstream (a bag recorded
+    // with gaps) or dropped from this node's subscriber queue when it fell behind.
+    std::uint64_t missing = 0;
+    std::uint32_t last_seq = 0;
     ros::Time last_arrival;
     ros::Time last_report;
     double rate_hz = 0.0;
@@ -56,7 +60,7 @@ private:
   void diagnosticsTimer(const ros::TimerEvent& event);
 
   // Counts a message's arrival (ros::Time, so use_sim_time works).
-  void arrived(InputMonitor& monitor);
+  void arrived(InputMonitor& monitor, std::uint32_t seq);
   // Feeds a sensor measurement to both filters (a fix only to the map filter) and logs the outcome.
   void process(const Measurement& m, bool dead_reckoning_too);
   void publish();
