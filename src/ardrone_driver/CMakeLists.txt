@@ -154,7 +154,7 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_DRIVER_EMULATOR_DEFINITIONS ARDRONE_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
   foreach(unit emulator video_stream)
     catkin_add_gtest(driver_${unit}_test test/emulator/${unit}_test.cpp)
-    target_link_libraries(driver_${unit}_test ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
+    target_link_libraries(driver_${unit}_test ardrone_video_core ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
     target_include_directories(driver_${unit}_test SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
     target_compile_options(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
     target_compile_definitions(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
@@ -176,20 +176,17 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
-# AR.Drone 1.0 video: the UVLC codec (decoder and encoder) and the UDP 5555 video link. ROS-free,
-# on top of the protocol core (PaVE headers, sockets), with the same no-ROS-include check.
+# AR.Drone 1.0 video, the client side: the UDP 5555 video link and the camera images cut from its
+# pictures. ROS-free, on top of the protocol core (the UVLC codec, the 1.0's camera layout, PaVE
+# headers, sockets), with the same no-ROS-include check.
 set(ARDRONE_VIDEO_CORE_SOURCES
-  src/ardrone1_camera.cpp
-  src/uvlc_codec.cpp
+  src/ardrone1_images.cpp
   src/uvlc_video_link.cpp
-  src/uvlc_video_server.cpp
 )
 set(ARDRONE_VIDEO_CORE_FILES
   ${ARDRONE_VIDEO_CORE_SOURCES}
   include/${PROJECT_NAME}/ardrone1_camera.h
-  include/${PROJECT_NAME}/uvlc_codec.h
   include/${PROJECT_NAME}/uvlc_video_link.h
-  include/${PROJECT_NAME}/uvlc_video_server.h
 )
 foreach(f ${ARDRONE_VIDEO_CORE_FILES})
   file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
@@ -232,11 +229,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  catkin_add_gtest(driver_ardrone1_camera_test test/unit/ardrone1_camera_test.cpp)
-  target_link_libraries(driver_ardrone1_camera_test ardrone_video_core gtest_main)
-  target_compile_options(driver_ardrone1_camera_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_ardrone1_camera_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 
   # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
   catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)

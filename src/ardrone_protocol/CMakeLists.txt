@@ -16,19 +16,25 @@ catkin_package(
 # ROS-free protocol library, shared by the driver and the emulator: no catkin include directories,
 # and a configure-time check that none of its files includes a ROS or message header.
 set(ARDRONE_PROTOCOL_SOURCES
+  src/ardrone1_camera.cpp
   src/at_commands.cpp
   src/config_keys.cpp
   src/navdata.cpp
   src/net.cpp
   src/pave.cpp
+  src/uvlc_codec.cpp
+  src/uvlc_video_server.cpp
 )
 set(ARDRONE_PROTOCOL_HEADERS
+  include/${PROJECT_NAME}/ardrone1_camera.h
   include/${PROJECT_NAME}/at_commands.h
   include/${PROJECT_NAME}/config_keys.h
   include/${PROJECT_NAME}/little_endian.h
   include/${PROJECT_NAME}/navdata.h
   include/${PROJECT_NAME}/net.h
   include/${PROJECT_NAME}/pave.h
+  include/${PROJECT_NAME}/uvlc_codec.h
+  include/${PROJECT_NAME}/uvlc_video_server.h
 )
 foreach(f ${ARDRONE_PROTOCOL_SOURCES} ${ARDRONE_PROTOCOL_HEADERS})
   file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/)")
@@ -51,7 +57,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
 
 if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_PROTOCOL_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
-  foreach(unit at_commands config_keys navdata)
+  foreach(unit ardrone1_camera at_commands config_keys navdata)
     catkin_add_gtest(protocol_${unit}_test test/unit/${unit}_test.cpp)
     target_link_libraries(protocol_${unit}_test ${PROJECT_NAME}_core gtest_main)
     target_compile_options(protocol_${unit}_test PRIVATE ${ARDRONE_PROTOCOL_WARNINGS})

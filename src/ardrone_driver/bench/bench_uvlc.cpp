@@ -17,14 +17,20 @@
 #include <utility>
 #include <vector>
 
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_driver
 {
 namespace
 {
+using ardrone_protocol::psnr8;
+using ardrone_protocol::rgbFromYuv;
+using ardrone_protocol::UvlcDecoder;
+using ardrone_protocol::UvlcEncoder;
+using ardrone_protocol::UvlcStatus;
+using ardrone_protocol::YuvPicture;
 using Clock = std::chrono::steady_clock;
 constexpr double kMinSeconds = 1.0;
 

@@ -6,11 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_protocol/net.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_driver
 {
+// The UVLC codec is ardrone_protocol's (shared with the emulator); the driver's client side of the
+// link uses its names unqualified.
+using ardrone_protocol::toString;
+using ardrone_protocol::UvlcDecoder;
+using ardrone_protocol::UvlcError;
+using ardrone_protocol::UvlcStatus;
+using ardrone_protocol::YuvPicture;
+
 // The AR.Drone 1.0 video link (docs/VIDEO_ARDRONE1.md): UDP to the drone's port 5555, woken by a
 // one-byte 0x01 datagram that is sent again whenever nothing has arrived for wakeup_timeout_s (the
 // SDK's 1 s read timeout); every datagram from the drone's video endpoint goes to a UvlcDecoder.

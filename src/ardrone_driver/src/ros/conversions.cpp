@@ -6,6 +6,8 @@
 
 #include <sensor_msgs/image_encodings.h>
 
+#include "ardrone_protocol/ardrone1_camera.h"
+
 namespace ardrone_driver
 {
 namespace
@@ -299,6 +301,31 @@ void toImageMsg(DecodedImage& image, const ros::Time& stamp, const std::string& 
   out.step = image.width * 3;
   out.data = std::move(image.rgb);
   image.rgb.clear();
+}
+
+bool toArdrone1ViewCameraInfo(int channel, bool bottom, int picture_width, int picture_height,
+                              sensor_msgs::CameraInfo& info)
+{
+  ardrone_protocol::Ardrone1ViewGeometry g;
+  if (!ardrone_protocol::ardrone1ViewGeometry(channel, bottom, picture_width, picture_height, g))
+  {
+    return false;
+  }
+  if (info.width == 0 || info.height == 0)
+  {
+    info.width = static_cast<uint32_t>(g.width);
+    info.height = static_cast<uint32_t>(g.height);
+    return true;
+  }
+  if (info.width != static_cast<uint32_t>(g.camera_width) || info.height != static_cast<uint32_t>(g.camera_height))
+  {
+    return false;
+  }
+  ardrone_protocol::ardrone1ViewIntrinsics(g, info.K.data(), info.P.data(), info.K.data(), info.P.data());
+  info.width = static_cast<uint32_t>(g.width);
+  info.height = static_cast<uint32_t>(g.height);
+  info.roi = sensor_msgs::RegionOfInterest();  // the whole (new) image
+  return true;
 }
 
 }  // namespace ardrone_driver

@@ -3,13 +3,21 @@
 #include <algorithm>
 #include <vector>
 
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_driver
 {
 namespace
 {
+using ardrone_protocol::kUvlcMaxGobs;
+using ardrone_protocol::kUvlcPictureInter;
+using ardrone_protocol::UvlcDecoder;
+using ardrone_protocol::UvlcEncoder;
+using ardrone_protocol::UvlcError;
+using ardrone_protocol::uvlcPictureSize;
+using ardrone_protocol::UvlcStatus;
+using ardrone_protocol::YuvPicture;
 // A decoded picture is self-consistent: the size its header names, planes of that size.
 bool pictureIsConsistent(const YuvPicture& p)
 {

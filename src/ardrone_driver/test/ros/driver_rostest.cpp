@@ -42,16 +42,17 @@
 #include <vector>
 
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_protocol/at_commands.h"
 #include "ardrone_protocol/navdata.h"
 #include "ardrone_protocol/net.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_driver
 {
 namespace
 {
+using ardrone_protocol::UvlcEncoder;
 // Peer ports (the .test file passes the same ones to the driver) and the model it plays.
 struct PeerConfig
 {

@@ -185,5 +185,83 @@ TEST(Conversions, VelocityRangeMagneticFieldImage)
   EXPECT_TRUE(img.rgb.empty());
 }
 
+// camera_info of the AR.Drone 1.0's picture-in-picture views from the full cameras' calibrations
+// (config/camera_info/ardrone1_*.yaml's pinhole estimates): the size of the published image, K and P
+// shifted for the crops and scaled for the insets; D untouched; refused for a calibration of
+// another size.
+TEST(Conversions, Ardrone1ViewCameraInfo)
+{
+  auto calibration = [](uint32_t w, uint32_t h, double f, double cx, double cy)
+  {
+    sensor_msgs::CameraInfo info;
+    info.width = w;
+    info.height = h;
+    info.distortion_model = "plumb_bob";
+    info.D = {0.01, -0.02, 0.0, 0.0, 0.0};
+    info.K = {f, 0.0, cx, 0.0, f, cy, 0.0, 0.0, 1.0};
+    info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+    info.P = {f, 0.0, cx, 0.0, 0.0, f, cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+    return info;
+  };
+  const sensor_msgs::CameraInfo bottom = calibration(176, 144, 140.8, 88.0, 72.0);
+  const sensor_msgs::CameraInfo front = calibration(320, 240, 200.0, 160.0, 120.0);
+
+  sensor_msgs::CameraInfo info = bottom;  // channel 2: the bottom inset, 176x144 halved to 88x72
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(2, true, 320, 240, info));
+  EXPECT_EQ(info.width, 88u);
+  EXPECT_EQ(info.height, 72u);
+  EXPECT_NEAR(info.K[0], 70.4, 1e-9);
+  EXPECT_NEAR(info.K[4], 70.4, 1e-9);
+  EXPECT_NEAR(info.K[2], 43.75, 1e-9);
+  EXPECT_NEAR(info.K[5], 35.75, 1e-9);
+  EXPECT_NEAR(info.P[0], 70.4, 1e-9);
+  EXPECT_NEAR(info.P[2], 43.75, 1e-9);
+  EXPECT_NEAR(info.P[6], 35.75, 1e-9);
+  EXPECT_EQ(info.D, bottom.D);
+
+  info = front;  // channel 2: the front image right of the inset's 88 columns
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(2, false, 320, 240, info));
+  EXPECT_EQ(info.width, 232u);
+  EXPECT_EQ(info.height, 240u);
+  EXPECT_NEAR(info.K[0], 200.0, 1e-9);
+  EXPECT_NEAR(info.K[2], 72.0, 1e-9);
+  EXPECT_NEAR(info.K[5], 120.0, 1e-9);
+
+  info = bottom;  // channel 3: the bottom image right of the front inset's 58 columns
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(3, true, 176, 144, info));
+  EXPECT_EQ(info.width, 118u);
+  EXPECT_EQ(info.height, 144u);
+  EXPECT_NEAR(info.K[2], 30.0, 1e-9);
+  EXPECT_NEAR(info.P[2], 30.0, 1e-9);
+
+  info = front;  // channel 3: the front inset, 320x240 shrunk to 58x42
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(3, false, 176, 144, info));
+  EXPECT_EQ(info.width, 58u);
+  EXPECT_EQ(info.height, 42u);
+  EXPECT_NEAR(info.K[0], 36.25, 1e-9);
+  EXPECT_NEAR(info.K[4], 35.0, 1e-9);
+  EXPECT_NEAR(info.K[2], 28.590625, 1e-9);
+  EXPECT_NEAR(info.K[5], 20.5875, 1e-9);
+
+  info = bottom;  // channel 1: the whole bottom image, unchanged
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(1, true, 176, 144, info));
+  EXPECT_EQ(info.width, 176u);
+  EXPECT_EQ(info.K, bottom.K);
+
+  sensor_msgs::CameraInfo uncalibrated;  // no calibration: only the size
+  ASSERT_TRUE(toArdrone1ViewCameraInfo(2, true, 320, 240, uncalibrated));
+  EXPECT_EQ(uncalibrated.width, 88u);
+  EXPECT_EQ(uncalibrated.height, 72u);
+  EXPECT_EQ(uncalibrated.K[0], 0.0);
+
+  info = calibration(640, 360, 512.0, 319.5, 179.5);  // a 2.0 calibration: refused, left alone
+  EXPECT_FALSE(toArdrone1ViewCameraInfo(2, true, 320, 240, info));
+  EXPECT_EQ(info.width, 640u);
+  EXPECT_EQ(info.K[0], 512.0);
+  info = bottom;  // no bottom view on the front channel
+  EXPECT_FALSE(toArdrone1ViewCameraInfo(0, true, 320, 240, info));
+  EXPECT_EQ(info.width, 176u);
+}
+
 }  // namespace
 }  // namespace ardrone_driver

@@ -9,14 +9,27 @@
 #include <vector>
 
 #include "ardrone_driver/ardrone1_camera.h"
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_driver
 {
 namespace
 {
+using ardrone_protocol::composeArdrone1Picture;
+using ardrone_protocol::kUvlcFormatCif;
+using ardrone_protocol::kUvlcPictureInter;
+using ardrone_protocol::kUvlcPictureIntra;
+using ardrone_protocol::psnr8;
+using ardrone_protocol::resizeRgbArea;
+using ardrone_protocol::rgbFromYuv;
+using ardrone_protocol::UvlcDecoder;
+using ardrone_protocol::UvlcEncoder;
+using ardrone_protocol::UvlcError;
+using ardrone_protocol::uvlcFormatForSize;
+using ardrone_protocol::UvlcStatus;
+using ardrone_protocol::YuvPicture;
 // ---------------------------------------------------------------------------------------------
 // A bitstream written by hand from the format's tables (docs/VIDEO_ARDRONE1.md), independent of
 // the encoder: bits are appended MSB first, and each 32-bit word is stored little-endian.

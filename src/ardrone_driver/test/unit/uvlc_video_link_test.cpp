@@ -5,12 +5,18 @@
 
 #include "ardrone_driver/ardrone1_camera.h"
 #include "ardrone_driver/uvlc_video_link.h"
-#include "ardrone_driver/uvlc_video_server.h"
+#include "ardrone_protocol/uvlc_video_server.h"
 
 namespace ardrone_driver
 {
 namespace
 {
+using ardrone_protocol::psnr8;
+using ardrone_protocol::rgbFromYuv;
+using ardrone_protocol::UvlcEncoder;
+using ardrone_protocol::UvlcError;
+using ardrone_protocol::UvlcVideoServer;
+using ardrone_protocol::YuvPicture;
 // A 176x144 test card: gradients and a sine pattern.
 std::vector<uint8_t> card(int w, int h, int phase)
 {

@@ -7,6 +7,7 @@
 #include <ardrone_msgs/Navdata.h>
 #include <geometry_msgs/TwistWithCovarianceStamped.h>
 #include <ros/time.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
@@ -51,6 +52,17 @@ bool toMagneticFieldMsg(const ardrone_protocol::NavdataPacket& packet, const ros
 
 // rgb8 Image; the pixel buffer is moved out of `image` (no copy).
 void toImageMsg(DecodedImage& image, const ros::Time& stamp, const std::string& frame_id, sensor_msgs::Image& out);
+
+// The camera_info of an AR.Drone 1.0 view (ardrone_protocol's ardrone1ViewGeometry: the front or
+// bottom image of a picture_width x picture_height picture on video channel `channel`) from its
+// camera's calibration (`info`, as camera_info_manager loaded it for the full front 320x240 or bottom
+// 176x144 image): width and height become the view's, K and P are shifted for a crop (channel 2's
+// front, channel 3's bottom) and scaled for a picture-in-picture inset (channel 2's bottom, channel
+// 3's front); D and R stay. An uncalibrated info (width or height 0) gets the view's size only.
+// Returns false, leaving `info` as it was, when the picture has no such view or the calibration is
+// not of the full camera image (a size other than 320x240 / 176x144).
+bool toArdrone1ViewCameraInfo(int channel, bool bottom, int picture_width, int picture_height,
+                              sensor_msgs::CameraInfo& info);
 
 // Quaternion (x, y, z, w) of REP-103 roll, pitch, yaw (rotation Rz(yaw) Ry(pitch) Rx(roll)).
 std::array<double, 4> quaternionFromRpy(double roll, double pitch, double yaw);

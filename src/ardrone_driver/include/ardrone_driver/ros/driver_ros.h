@@ -23,7 +23,7 @@
 
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
-#include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_driver/uvlc_video_link.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/net.h"
 #include "ardrone_protocol/pave.h"

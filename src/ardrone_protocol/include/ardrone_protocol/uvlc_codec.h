@@ -1,5 +1,5 @@
-#ifndef ARDRONE_DRIVER_UVLC_CODEC_H
-#define ARDRONE_DRIVER_UVLC_CODEC_H
+#ifndef ARDRONE_PROTOCOL_UVLC_CODEC_H
+#define ARDRONE_PROTOCOL_UVLC_CODEC_H
 
 #include <array>
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // AR.Drone 1.0 video, codec 0x20 "UVLC" (VLIB): a simplified H.263-like intra codec. The format
 // facts, with their public sources, are in docs/VIDEO_ARDRONE1.md. In short: the stream is a
@@ -170,6 +170,6 @@ bool rgbFromYuv(const YuvPicture& picture, int x0, int y0, int w, int h, std::ve
 // Peak signal-to-noise ratio (dB) between two equal-sized 8-bit buffers; +inf when identical.
 double psnr8(const uint8_t* a, const uint8_t* b, size_t n);
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_UVLC_CODEC_H
+#endif  // ARDRONE_PROTOCOL_UVLC_CODEC_H

@@ -1,4 +1,4 @@
-#include "ardrone_driver/uvlc_codec.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "ardrone_protocol/pave.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 namespace
 {
@@ -983,4 +983,4 @@ double psnr8(const uint8_t* a, const uint8_t* b, size_t n)
   return 10.0 * std::log10(255.0 * 255.0 * static_cast<double>(n) / se);
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

@@ -1,4 +1,4 @@
-#include "ardrone_driver/ardrone1_camera.h"
+#include "ardrone_protocol/ardrone1_camera.h"
 
 #include <algorithm>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out)
 {
@@ -50,31 +50,64 @@ bool ardrone1Views(int channel, int width, int height, Ardrone1Views& out)
   }
 }
 
-int ardrone1Images(const YuvPicture& picture, int channel, double arrival_s, DecodedImage& front, DecodedImage& bottom)
+bool ardrone1ViewGeometry(int channel, bool bottom, int width, int height, Ardrone1ViewGeometry& out)
 {
+  out = Ardrone1ViewGeometry{};
   Ardrone1Views v;
-  if (!ardrone1Views(channel, picture.header.width, picture.header.height, v))
+  if (!ardrone1Views(channel, width, height, v))
   {
-    return 0;
+    return false;
   }
-  int filled = 0;
-  const std::pair<const CropRect*, DecodedImage*> views[2] = {{&v.front, &front}, {&v.bottom, &bottom}};
-  for (int k = 0; k < 2; ++k)
+  const CropRect& r = bottom ? v.bottom : v.front;
+  if (r.empty())
   {
-    const CropRect& r = *views[k].first;
-    DecodedImage& img = *views[k].second;
-    if (r.empty() || !rgbFromYuv(picture, r.x, r.y, r.w, r.h, img.rgb))
-    {
-      continue;
-    }
-    img.width = static_cast<uint32_t>(r.w);
-    img.height = static_cast<uint32_t>(r.h);
-    img.frame_number = picture.header.frame_number;
-    img.timestamp_ms = 0;  // UVLC pictures carry no drone timestamp
-    img.arrival_s = arrival_s;
-    filled |= k == 0 ? kArdrone1Front : kArdrone1Bottom;
+    return false;
   }
-  return filled;
+  out.camera_width = bottom ? kArdrone1BottomWidthPx : kArdrone1FrontWidthPx;
+  out.camera_height = bottom ? kArdrone1BottomHeightPx : kArdrone1FrontHeightPx;
+  out.width = r.w;
+  out.height = r.h;
+  // The insets: channel 2's bottom view, channel 3's front view. Everything else is a crop of the
+  // camera image at the rectangle's place (channel 0 and 1 at the origin).
+  const bool inset = (channel == 2 && bottom) || (channel == 3 && !bottom);
+  if (inset)
+  {
+    out.scale_x = static_cast<double>(r.w) / out.camera_width;
+    out.scale_y = static_cast<double>(r.h) / out.camera_height;
+  }
+  else
+  {
+    out.offset_x = r.x;
+    out.offset_y = r.y;
+  }
+  return true;
+}
+
+void ardrone1ViewIntrinsics(const Ardrone1ViewGeometry& g, const double* k, const double* p, double* k_out,
+                            double* p_out)
+{
+  const double sx = g.scale_x;
+  const double sy = g.scale_y;
+  // Row 0 of K and P maps to u, row 1 to v: u' = (u - ox + 0.5) * sx - 0.5 with u = row0 . X / w.
+  // Scaling the row by sx and adding ((0.5 - ox) * sx - 0.5) times the last row does exactly that.
+  const double ax = (0.5 - g.offset_x) * sx - 0.5;
+  const double ay = (0.5 - g.offset_y) * sy - 0.5;
+  double kk[9];
+  double pp[12];
+  for (int c = 0; c < 3; ++c)
+  {
+    kk[c] = k[c] * sx + ax * k[6 + c];
+    kk[3 + c] = k[3 + c] * sy + ay * k[6 + c];
+    kk[6 + c] = k[6 + c];
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    pp[c] = p[c] * sx + ax * p[8 + c];
+    pp[4 + c] = p[4 + c] * sy + ay * p[8 + c];
+    pp[8 + c] = p[8 + c];
+  }
+  std::copy(kk, kk + 9, k_out);
+  std::copy(pp, pp + 12, p_out);
 }
 
 void resizeRgbArea(const uint8_t* src, int src_w, int src_h, uint8_t* dst, int dst_w, int dst_h, size_t dst_step)
@@ -137,4 +170,4 @@ void composeArdrone1Picture(int channel, const uint8_t* front_rgb, const uint8_t
   }
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

@@ -1,11 +1,11 @@
-#include "ardrone_driver/uvlc_video_server.h"
+#include "ardrone_protocol/uvlc_video_server.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "ardrone_driver/ardrone1_camera.h"
+#include "ardrone_protocol/ardrone1_camera.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 void UvlcVideoServer::Params::validate() const
 {
@@ -99,4 +99,4 @@ bool UvlcVideoServer::sendCameraImages(int channel, const uint8_t* front_rgb, in
   return sendPicture(channel, front_.data(), bottom_.data(), frame_number);
 }
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol

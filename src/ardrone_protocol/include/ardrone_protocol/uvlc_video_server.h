@@ -1,15 +1,15 @@
-#ifndef ARDRONE_DRIVER_UVLC_VIDEO_SERVER_H
-#define ARDRONE_DRIVER_UVLC_VIDEO_SERVER_H
+#ifndef ARDRONE_PROTOCOL_UVLC_VIDEO_SERVER_H
+#define ARDRONE_PROTOCOL_UVLC_VIDEO_SERVER_H
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_protocol/net.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
-namespace ardrone_driver
+namespace ardrone_protocol
 {
 // The drone's side of the AR.Drone 1.0 video link, for emulators and tests: a UDP socket on the
 // video port that learns its client from the wake-up byte and sends it one UVLC picture per
@@ -92,6 +92,6 @@ private:
   uint64_t wakeups_ = 0;
 };
 
-}  // namespace ardrone_driver
+}  // namespace ardrone_protocol
 
-#endif  // ARDRONE_DRIVER_UVLC_VIDEO_SERVER_H
+#endif  // ARDRONE_PROTOCOL_UVLC_VIDEO_SERVER_H
