@@ -2,7 +2,7 @@
 <!-- An experiment on the simulator, ending by itself once the flight is done:
        roslaunch launch/sim.launch world:=gym flight:=eight rounds:=1 speed:=1.0 results:=$PWD/results/sim
      Runs the simulator (simulated clock, use_sim_time; or, with emulate_protocol:=true, the
-     simulator behind the AR.Drone 2.0 wire protocol with the real driver against it, on the wall
+     simulator behind the AR.Drone 2.0 wire protocol (model:=1: the 1.0's) with the real driver against it, on the wall
      clock, speed 1: include/emulator.launch), the EKF (ekf:=false to leave it out;
      localization:=false for dead reckoning only), the autopilot on the chosen pose source,
      and the run recorder, which writes RESULTS/run.bag (truth, sensors, commands, every estimate;
@@ -18,6 +18,8 @@
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
+  <arg name="model" default="2"
+       doc="AR.Drone generation simulated: 1 (the paper's drone: bottom camera 176x144, no magnetometer; with emulate_protocol, UVLC video over UDP) or 2"/>
   <arg name="emulate_protocol" default="false"
        doc="true: ardrone_emulator's protocol emulator + the real ardrone_driver_node instead of ardrone_sim_node (wall clock: speed is ignored)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>
@@ -56,12 +58,14 @@
 
   <include if="$(arg emulate_protocol)" file="$(dirname)/include/emulator.launch">
     <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="model" value="$(arg model)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
   </include>
   <include unless="$(arg emulate_protocol)" file="$(dirname)/include/sim_simulator.launch">
     <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="model" value="$(arg model)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

@@ -1,9 +1,10 @@
 <?xml version="1.0"?>
-<!-- The simulator behind the AR.Drone 2.0 wire protocol, and the real driver against it:
+<!-- The simulator behind the AR.Drone 2.0 (or, model:=1, 1.0) wire protocol, and the real driver against it:
        ardrone_emulator's ardrone_emulator_node (a fake drone on bind_ip: AT UDP, navdata UDP, PaVE +
-       H.264 video TCP, control TCP; the paper's motion and sensor model on the wall clock, ground
+       H.264 video TCP on a 2.0 / UVLC video UDP on a 1.0, control TCP; the paper's motion and sensor model on the wall clock, ground
        truth on /ground_truth/odometry) and ardrone_driver's ardrone_driver_node with drone_ip =
-       bind_ip, the matching ports and the emulated cameras' 640x360 calibrations. The driver
+       bind_ip, the matching ports and the emulated cameras' calibrations (640x360 on a 2.0; 176x144
+       bottom and 320x240 front on a 1.0). The driver
        publishes the /ardrone/* topics after decoding the protocol, as with a real drone.
      Parameters: config/sim.yaml (as ardrone_sim_node), src/ardrone_sim/config/emulator.yaml
      (ports, watchdogs, video), config/driver.yaml. Both run on wall time: use_sim_time false.
@@ -13,6 +14,7 @@
   <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
   <arg name="start_y" default="0.0"/>
   <arg name="start_yaw" default="0.0" doc="take-off heading, rad"/>
+  <arg name="model" default="2" doc="AR.Drone generation emulated and driven: 1 (UVLC video over UDP, no magnetometer) or 2"/>
   <arg name="camera" default="bottom" doc="camera the driver selects at start: bottom or front"/>
   <arg name="bind_ip" default="127.0.0.1" doc="address of the emulated drone (the driver's drone_ip)"/>
   <arg name="navdata_port" default="5554"/>
@@ -22,9 +24,9 @@
   <arg name="driver" default="true" doc="also start ardrone_driver_node against the emulator"/>
   <arg name="config" default="$(dirname)/../../config/sim.yaml" doc="the simulator's parameters"/>
   <arg name="emulator_config" default="$(dirname)/../../src/ardrone_emulator/config/emulator.yaml"/>
-  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_bottom_emulated.yaml"
+  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone$(arg model)_bottom_emulated.yaml"
        doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
-  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_front_emulated.yaml"/>
+  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone$(arg model)_front_emulated.yaml"/>
   <arg name="euler_angle_max_rad" default="0.52"
        doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md §3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
   <arg name="video_latency_s" default="0.105"
@@ -38,6 +40,7 @@
     <rosparam command="load" file="$(arg emulator_config)" ns="emulator"/>
     <param name="config_dir" value="$(dirname)/../../config"/>
     <param name="world_file" value="$(arg world_file)"/>
+    <param name="drone_model" type="int" value="$(arg model)"/>
     <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
     <param name="initial_pose/y" type="double" value="$(arg start_y)"/>
     <param name="initial_pose/yaw" type="double" value="$(arg start_yaw)"/>
@@ -52,7 +55,7 @@
 
   <include if="$(arg driver)" file="$(dirname)/driver.launch">
     <arg name="drone_ip" value="$(arg bind_ip)"/>
-    <arg name="model" value="2"/>
+    <arg name="model" value="$(arg model)"/>
     <arg name="camera" value="$(arg camera)"/>
     <arg name="navdata_port" value="$(arg navdata_port)"/>
     <arg name="at_port" value="$(arg at_port)"/>

@@ -4,6 +4,7 @@
      set by the including launch). Parameters: config/sim.yaml. -->
 <launch>
   <arg name="world_file" doc="world YAML (config/worlds/*.yaml)"/>
+  <arg name="model" default="2" doc="AR.Drone generation simulated: 1 or 2 (drone_model of config/sim.yaml)"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second"/>
   <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
   <arg name="start_y" default="0.0"/>
@@ -15,6 +16,7 @@
     <rosparam command="load" file="$(arg config)"/>
     <param name="config_dir" value="$(dirname)/../../config"/>
     <param name="world_file" value="$(arg world_file)"/>
+    <param name="drone_model" type="int" value="$(arg model)"/>
     <param name="speed" type="double" value="$(arg speed)"/>
     <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
     <param name="initial_pose/y" type="double" value="$(arg start_y)"/>

@@ -160,6 +160,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
   endforeach()
   add_rostest(test/emulator/emulator_flight.test DEPENDENCIES ${PROJECT_NAME}_node)
+  # The same in model 1 (an AR.Drone 1.0: UVLC video over UDP, 176x144 bottom images).
+  add_rostest(test/emulator/emulator_model1.test DEPENDENCIES ${PROJECT_NAME}_node)
 
   # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
   # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).

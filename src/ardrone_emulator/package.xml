@@ -3,8 +3,9 @@
   <name>ardrone_emulator</name>
   <version>0.1.0</version>
   <description>
-    A fake AR.Drone 2.0 on the network: ardrone_sim's simulation model behind the drone's wire
-    protocol (AT commands, navdata, PaVE + H.264 video, control port), spoken through
+    A fake AR.Drone 2.0 (or 1.0) on the network: ardrone_sim's simulation model behind the drone's
+    wire protocol (AT commands, navdata, PaVE + H.264 video over TCP on a 2.0, UVLC over UDP on a
+    1.0, control port), spoken through
     ardrone_protocol. A ROS-free library (ardrone_emulator_core) and ardrone_emulator_node, which
     adds ground truth, diagnostics and a link switch. It never uses the driver; the driver's tests
     fly against it.

@@ -10,7 +10,8 @@
 bind_ip: "127.0.0.1"          # IPv4 address the drone's sockets bind to. Default "127.0.0.1".
 navdata_port: 5554            # UDP: navdata trigger in, navdata out; 0 = ephemeral. Default 5554.
 at_port: 5556                 # UDP: AT commands in; 0 = ephemeral. Default 5556.
-video_port: 5555              # TCP: PaVE + H.264 live stream; 0 = ephemeral. Default 5555.
+video_port: 5555              # live stream; 0 = ephemeral. Default 5555. drone_model 2: TCP, PaVE + H.264;
+                              # drone_model 1: UDP, UVLC pictures once a client sent the wake-up byte.
 control_port: 5559            # TCP: configuration dump on AT*CTRL=4; 0 = ephemeral. Default 5559.
 
 # --- watchdogs (docs/PROTOCOL.md §1.4) --------------------------------------------------------
@@ -27,7 +28,8 @@ video_gop_frames: 30          # frames from one IDR to the next. [1, 300]. Defau
 video_bitrate_kbps: 2000      # kbit/s, initial video:bitrate and video:max_bitrate. [100, 20000]. Default 2000.
 
 # --- identity (configuration dump) --------------------------------------------------------------
-firmware_version: "2.4.8"     # general:num_version_soft. Default "2.4.8".
+firmware_version: ""          # general:num_version_soft; "" = the model's last release ("1.11.5" on an
+                              # AR.Drone 1.0, drone_model 1; "2.4.8" on a 2.0). Default "".
 drone_name: "ardrone_emulator"  # general:ardrone_name. Default "ardrone_emulator".
 
 # --- consistency checks -------------------------------------------------------------------------

@@ -5,6 +5,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include <opencv2/imgproc.hpp>
+
+#include "ardrone_protocol/ardrone1_camera.h"
+
 namespace ardrone_emulator
 {
 namespace
@@ -34,6 +38,7 @@ Emulator::Emulator(std::unique_ptr<ardrone_sim::Simulator> sim, const EmulatorPa
     throw std::invalid_argument("Emulator: no simulator");
   }
   firmware_ = std::make_unique<DroneFirmware>(sim_.get(), params_);
+  ardrone1_ = firmware_->ardrone1();
 }
 
 Emulator::~Emulator()
@@ -75,15 +80,33 @@ void Emulator::start()
   }
   navdata_socket_.bind(params_.bind_ip, static_cast<uint16_t>(params_.navdata_port));
   at_socket_.bind(params_.bind_ip, static_cast<uint16_t>(params_.at_port));
-  video_listener_.listen(params_.bind_ip, static_cast<uint16_t>(params_.video_port));
+  if (ardrone1_)
+  {
+    // AR.Drone 1.0: UVLC pictures over UDP to whoever sent the wake-up byte (docs/VIDEO_ARDRONE1.md).
+    ardrone_protocol::UvlcVideoServer::Params vp;
+    vp.bind_ip = params_.bind_ip;
+    vp.port = static_cast<uint16_t>(params_.video_port);
+    uvlc_server_ = std::make_unique<ardrone_protocol::UvlcVideoServer>(vp);
+  }
+  else
+  {
+    video_listener_.listen(params_.bind_ip, static_cast<uint16_t>(params_.video_port));
+  }
   control_listener_.listen(params_.bind_ip, static_cast<uint16_t>(params_.control_port));
   navdata_port_ = navdata_socket_.localPort();
   at_port_ = at_socket_.localPort();
-  video_port_ = video_listener_.localPort();
+  video_port_ = ardrone1_ ? uvlc_server_->localPort() : video_listener_.localPort();
   control_port_ = control_listener_.localPort();
   running_ = true;
   threads_.emplace_back(&Emulator::droneLoop, this);
-  threads_.emplace_back(&Emulator::videoLoop, this);
+  if (ardrone1_)
+  {
+    threads_.emplace_back(&Emulator::uvlcVideoLoop, this);
+  }
+  else
+  {
+    threads_.emplace_back(&Emulator::videoLoop, this);
+  }
   threads_.emplace_back(&Emulator::controlLoop, this);
 }
 
@@ -100,6 +123,7 @@ void Emulator::stop()
   navdata_socket_.close();
   at_socket_.close();
   video_listener_.close();
+  uvlc_server_.reset();
   control_listener_.close();
 }
 
@@ -153,6 +177,7 @@ void Emulator::droneLoop()
     std::optional<ardrone_protocol::Endpoint> client;
     int codec_fps = 30;
     int bitrate_kbps = params_.video_bitrate_kbps;
+    int video_channel = 0;
     std::vector<std::string> dumps;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -168,6 +193,7 @@ void Emulator::droneLoop()
       client = firmware_->navdataClient();
       codec_fps = firmware_->codecFps();
       bitrate_kbps = firmware_->videoBitrateKbps();
+      video_channel = sim_->videoChannel();
       for (int i = firmware_->takeConfigDumpRequests(); i > 0; --i)
       {
         dumps.push_back(firmware_->configDump());
@@ -197,7 +223,7 @@ void Emulator::droneLoop()
       for (ardrone_sim::CameraFrame& f : out.frames)
       {
         ++video_status_.video_frames_in;
-        video_queue_.push_back(VideoJob{std::move(f), now, codec_fps, bitrate_kbps});
+        video_queue_.push_back(VideoJob{std::move(f), now, codec_fps, bitrate_kbps, video_channel});
         while (video_queue_.size() > kVideoQueueFrames)
         {
           video_queue_.pop_front();
@@ -311,6 +337,92 @@ void Emulator::videoLoop()
     ++v.video_frames_sent;
     v.video_idr_frames += encoded.idr ? 1 : 0;
     v.video_bytes_sent += pave.size();
+    accumulate(encode_ms, v.video_frames_sent, &v.video_encode_ms_mean);
+    accumulate(latency_ms, v.video_frames_sent, &v.video_latency_ms_mean);
+    v.video_encode_ms_max = std::max(v.video_encode_ms_max, encode_ms);
+  }
+}
+
+void Emulator::uvlcVideoLoop()
+{
+  // The latest image of each camera: a picture-in-picture channel shows both, and is sent when a
+  // frame of its large camera arrives. Before the small camera's first frame its inset is black.
+  cv::Mat front(ardrone_protocol::kArdrone1FrontHeightPx, ardrone_protocol::kArdrone1FrontWidthPx, CV_8UC3,
+                cv::Scalar::all(0));
+  cv::Mat bottom(ardrone_protocol::kArdrone1BottomHeightPx, ardrone_protocol::kArdrone1BottomWidthPx, CV_8UC3,
+                 cv::Scalar::all(0));
+  double last_capture_s = -1e9;
+  const double fps_slack_s = sim_->params().step_s + kVideoFpsSlackExtraS;
+  std::vector<uint8_t> picture;
+  while (running_)
+  {
+    if (link_up_)
+    {
+      // Wake-up bytes (the SDK sends one on start and after each 1 s without a picture).
+      while (uvlc_server_->pollWakeup(monoNow(), 0.0))
+      {
+        std::lock_guard<std::mutex> lock(video_mutex_);
+        ++video_status_.video_connections;
+      }
+    }
+    {
+      std::lock_guard<std::mutex> lock(video_mutex_);
+      video_status_.video_connected = uvlc_server_->hasClient();
+    }
+    VideoJob job;
+    {
+      std::unique_lock<std::mutex> lock(video_mutex_);
+      video_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !video_queue_.empty() || !running_; });
+      if (video_queue_.empty())
+      {
+        continue;
+      }
+      job = std::move(video_queue_.front());
+      video_queue_.pop_front();
+    }
+    const bool is_bottom = job.frame.camera == ardrone_sim::CameraId::kBottom;
+    cv::Mat& latest = is_bottom ? bottom : front;
+    if (job.frame.image_rgb.cols == latest.cols && job.frame.image_rgb.rows == latest.rows)
+    {
+      job.frame.image_rgb.copyTo(latest);
+    }
+    else
+    {
+      cv::resize(job.frame.image_rgb, latest, latest.size(), 0.0, 0.0, cv::INTER_AREA);
+    }
+    // Channels 1 and 3 show the bottom camera large, 0 and 2 the front one.
+    const bool bottom_large = job.video_channel == 1 || job.video_channel == 3;
+    const bool over_rate = job.frame.capture_time_s - last_capture_s < 1.0 / job.codec_fps - fps_slack_s;
+    if (bottom_large != is_bottom || !uvlc_server_->hasClient() || !link_up_ || over_rate)
+    {
+      std::lock_guard<std::mutex> lock(video_mutex_);
+      ++video_status_.video_frames_skipped;
+      continue;
+    }
+    const double t0 = monoNow();
+    if (stream_callback_)
+    {
+      int w = 0;
+      int h = 0;
+      ardrone_protocol::composeArdrone1Picture(job.video_channel, front.data, bottom.data, picture, w, h);
+      stream_callback_(job.frame, cv::Mat(h, w, CV_8UC3, picture.data()));
+    }
+    const uint64_t bytes_before = uvlc_server_->bytesSent();
+    const bool sent = uvlc_server_->sendPicture(job.video_channel, front.data, bottom.data, job.frame.frame_number);
+    const double encode_ms = (monoNow() - t0) * 1000.0;
+    const double latency_ms = (monoNow() - job.delivered_s) * 1000.0;
+    std::lock_guard<std::mutex> lock(video_mutex_);
+    if (!sent)
+    {
+      ++video_status_.video_frames_skipped;
+      ++video_status_.video_encode_errors;
+      continue;
+    }
+    last_capture_s = job.frame.capture_time_s;
+    EmulatorStatus& v = video_status_;
+    ++v.video_frames_sent;
+    ++v.video_idr_frames;  // every UVLC picture is intra
+    v.video_bytes_sent += uvlc_server_->bytesSent() - bytes_before;
     accumulate(encode_ms, v.video_frames_sent, &v.video_encode_ms_mean);
     accumulate(latency_ms, v.video_frames_sent, &v.video_latency_ms_mean);
     v.video_encode_ms_max = std::max(v.video_encode_ms_max, encode_ms);

@@ -57,9 +57,10 @@ void checkRest(const EmulatorParams& p, const ardrone_common::ParamSchema& s)
   }
   for (const std::string* text : {&p.firmware_version, &p.drone_name})
   {
-    if (text->empty() || text->find_first_of("\r\n\"") != std::string::npos)
+    if ((text->empty() && text != &p.firmware_version) || text->find_first_of("\r\n\"") != std::string::npos)
     {
-      s.fail(text == &p.firmware_version ? "firmware_version" : "drone_name", "must be non-empty text without quotes");
+      s.fail(text == &p.firmware_version ? "firmware_version" : "drone_name",
+             text == &p.firmware_version ? "must be text without quotes" : "must be non-empty text without quotes");
     }
   }
 }
@@ -114,11 +115,11 @@ EmulatorConfig emulatorConfigFromYaml(const YAML::Node& root, std::vector<std::s
   std::vector<std::string> unknown_emulator;
   c.sim = ardrone_sim::simConfigFromYaml(sim_root, &unknown_sim);
   c.emulator = emulatorParamsFromYaml(emulator_node, &unknown_emulator);
-  if (c.sim.sim.sensors.drone_model != 2)
+  if (c.sim.sim.sensors.drone_model != 1 && c.sim.sim.sensors.drone_model != 2)
   {
     throw std::invalid_argument(
         "ardrone_emulator parameters: drone_model = " + std::to_string(c.sim.sim.sensors.drone_model) +
-        " (the emulator speaks the AR.Drone 2.0 protocol only: set drone_model: 2)");
+        " (the emulator speaks the AR.Drone 1.0 or 2.0 protocol: set drone_model: 1 or 2)");
   }
   if (c.sim.node.speed != 1.0)
   {

@@ -27,6 +27,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // The one live stream emulated, the SDK's outdoor defaults and the accepted ranges of the control
 // keys are the protocol's (docs/PROTOCOL.md §3.2), shared with the driver.
 using ardrone_protocol::kCodecH264_360p;
+using ardrone_protocol::kCodecP264;
+using ardrone_protocol::kCodecUvlc;
 using ardrone_protocol::kOutdoorControlVzMaxMmS;
 using ardrone_protocol::kOutdoorControlYawRadS;
 using ardrone_protocol::kOutdoorEulerAngleMaxRad;
@@ -129,10 +131,17 @@ DroneConfig defaultDroneConfig(const ardrone_sim::SimParams& sim, const Emulator
   const ConfigCategory kC = ConfigCategory::kCommon, kA = ConfigCategory::kAppli, kU = ConfigCategory::kUser,
                        kS = ConfigCategory::kSession;
   const std::string bitrate = std::to_string(params.video_bitrate_kbps);
+  const bool ardrone1 = sim.sensors.drone_model == 1;
+  // An AR.Drone 1.0 streams UVLC (0x20) at 15 fps from 15 fps cameras (docs/VIDEO_ARDRONE1.md); a
+  // 2.0 H.264 360p at up to 30. The last firmware of each generation is the default version.
+  const std::string version =
+      !params.firmware_version.empty() ? params.firmware_version : (ardrone1 ? "1.11.5" : "2.4.8");
+  const std::string fps = ardrone1 ? "15" : "30";
+  const std::string codec = std::to_string(ardrone1 ? kCodecUvlc : kCodecH264_360p);
   return DroneConfig({
       key("general:num_version_config", "1", kC, true),
       key("general:num_version_mb", "34", kC, true),
-      key("general:num_version_soft", params.firmware_version, kC, true),
+      key("general:num_version_soft", version, kC, true),
       key("general:drone_serial", "EMULATOR000001", kC, true),
       key("general:soft_build_date", "emulated", kC, true),
       key("general:motor1_soft", "1.43", kC, true),
@@ -164,17 +173,17 @@ DroneConfig defaultDroneConfig(const ardrone_sim::SimParams& sim, const Emulator
       key("control:flying_mode", "0", kS),
       key("control:hovering_range", "1000", kS),
       key("control:flight_anim", "0,0", kC),
-      key("network:ssid_single_player", "ardrone2_emulator", kC),
+      key("network:ssid_single_player", ardrone1 ? "ardrone_emulator" : "ardrone2_emulator", kC),
       key("network:wifi_mode", "0", kC),
       key("network:owner_mac", "00:00:00:00:00:00", kC),
       key("pic:ultrasound_freq", "8", kC),
       key("pic:ultrasound_watchdog", "3", kC),
-      key("video:camif_fps", "30", kS, true),
-      key("video:codec_fps", "30", kS),
+      key("video:camif_fps", fps, kS, true),
+      key("video:codec_fps", fps, kS),
       key("video:bitrate", bitrate, kA),
       key("video:max_bitrate", bitrate, kS),
       key("video:bitrate_ctrl_mode", "0", kA),
-      key("video:video_codec", std::to_string(kCodecH264_360p), kS),
+      key("video:video_codec", codec, kS),
       key("video:video_channel", std::to_string(sim.video_channel), kS),
       key("video:video_on_usb", "FALSE", kC),
       key("video:video_file_index", "1", kC),
@@ -207,10 +216,17 @@ DroneFirmware::DroneFirmware(ardrone_sim::Simulator* sim, const EmulatorParams& 
     throw std::invalid_argument("DroneFirmware: no simulator");
   }
   params_.validate();
-  if (sim_->params().sensors.drone_model != 2)
+  const int model = sim_->params().sensors.drone_model;
+  if (model != 1 && model != 2)
   {
-    throw std::invalid_argument("DroneFirmware: the emulator speaks the AR.Drone 2.0 protocol (drone_model 2)");
+    throw std::invalid_argument("DroneFirmware: drone_model " + std::to_string(model) +
+                                " (the emulator speaks the AR.Drone 1.0 or 2.0 protocol: 1 or 2)");
   }
+}
+
+bool DroneFirmware::ardrone1() const
+{
+  return sim_->params().sensors.drone_model == 1;
 }
 
 int DroneFirmware::codecFps() const
@@ -613,9 +629,16 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
   }
   if (key == "video:video_channel")
   {
-    // 0 front, 1 bottom, 4 = next (ZAP_VIDEO_CHANNEL); the picture-in-picture modes 2 and 3 are
-    // AR.Drone 1 only.
-    if (!parseInt(value, &i) || !(i == 0 || i == 1 || i == 4))
+    // 0 front, 1 bottom, 4 = next (ZAP_VIDEO_CHANNEL); the picture-in-picture modes 2 (large front,
+    // small bottom) and 3 (large bottom, small front) are AR.Drone 1 only.
+    if (ardrone1())
+    {
+      if (!parseInt(value, &i) || i < 0 || i > 4)
+      {
+        return "must be 0 (front), 1 (bottom), 2 or 3 (picture-in-picture) or 4 (next) on an AR.Drone 1.0";
+      }
+    }
+    else if (!parseInt(value, &i) || !(i == 0 || i == 1 || i == 4))
     {
       return "must be 0 (front), 1 (bottom) or 4 (next) on an AR.Drone 2.0";
     }
@@ -632,6 +655,18 @@ std::string DroneFirmware::applyConfig(const std::string& key, const std::string
   }
   if (key == "video:video_codec")
   {
+    if (ardrone1())
+    {
+      if (parseInt(value, &i) && i == kCodecP264)
+      {
+        return "64 (P264) is not emulated: only 32 (UVLC) is";
+      }
+      if (!parseInt(value, &i) || i != kCodecUvlc)
+      {
+        return "only 32 (UVLC, 320x240 / 176x144 over UDP) is emulated on an AR.Drone 1.0";
+      }
+      return "";
+    }
     if (!parseInt(value, &i) || i != kCodecH264_360p)
     {
       return "only 129 (H264_360P, 640x360) is emulated";
@@ -765,7 +800,11 @@ FirmwareOutput DroneFirmware::step(double now_s)
     c.video_frame_number = sample.video_frame_number;
     c.heading_fusion_unwrapped_deg = heading_unwrapped_deg_;
     c.watchdog_ms = ever_commanded_ ? static_cast<int32_t>(std::min(silent_s * 1000.0, 2.0e9)) : 0;
-    const uint32_t options = demo_ ? navdata_options_ : 0xFFFFFFFFu;
+    uint32_t options = demo_ ? navdata_options_ : 0xFFFFFFFFu;
+    if (ardrone1())
+    {
+      options &= kArdrone1NavdataOptions;  // the blocks a 1.0 firmware sends
+    }
     packet = composeNavdata(sample, sim_->truth(), sim_->params().motion, c, options);
   }
   out.navdata = ardrone_protocol::encodeNavdata(packet);

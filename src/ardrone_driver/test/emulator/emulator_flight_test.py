@@ -162,7 +162,7 @@ class EmulatorFlight(unittest.TestCase):
         port = str(rospy.get_param("/ardrone_emulator/emulator/navdata_port"))
         cases = [
             (files + ["_emulator/com_lost_action:=explode"], "key 'com_lost_action' must be one of 'land', 'hover'"),
-            (files + ["_drone_model:=1"], "the emulator speaks the AR.Drone 2.0 protocol only"),
+            (files + ["_drone_model:=3"], "drone_model"),
             (files[1:], "is relative and config_dir is not set"),
             # The running emulator holds the port: the second one must say so and stop.
             (files + ["_emulator/navdata_port:=" + port], "UDP 127.0.0.1:%s: cannot bind" % port),

@@ -20,13 +20,16 @@
 
 #include "ardrone_driver/driver_params.h"
 #include "ardrone_driver/drone_link.h"
+#include "ardrone_driver/uvlc_video_link.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_emulator/emulator.h"
 #include "ardrone_emulator/navdata_composer.h"
 #include "ardrone_protocol/at_commands.h"
+#include "ardrone_protocol/config_keys.h"
 #include "ardrone_protocol/navdata.h"
 #include "ardrone_protocol/net.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace ardrone_emulator
 {
@@ -44,10 +47,12 @@ double seconds(Clock::time_point since)
 }
 
 std::unique_ptr<Emulator> makeEmulator(
-    bool noise = false, std::function<void(const ardrone_sim::CameraFrame&, const cv::Mat&)> stream = nullptr)
+    bool noise = false, std::function<void(const ardrone_sim::CameraFrame&, const cv::Mat&)> stream = nullptr,
+    int drone_model = 2)
 {
   ardrone_sim::SimParams p;
   p.noise.enabled = noise;
+  p.sensors.drone_model = drone_model;
   auto world = std::make_shared<ardrone_sim::World>(
       ardrone_sim::loadWorld(std::string(ARDRONE_CONFIG_DIR) + "/worlds/gym.yaml"));
   EmulatorParams e;
@@ -584,6 +589,123 @@ TEST(Emulator, DriverSessionLogicReconfiguresARebootedDrone)
       << "the whole start-up configuration is sent again";
   EXPECT_FALSE(emulator->status().bootstrap);
   EXPECT_EQ(link.activeVideoChannel(), 1);
+}
+
+// The driver's session logic configures an emulated AR.Drone 1.0 with the 1.0's keys (UVLC, the
+// bottom channel, multiconfig) without a refusal.
+TEST(EmulatorModel1, DriverSessionLogicCompletesItsConfiguration)
+{
+  auto emulator = makeEmulator(false, nullptr, 1);
+  ardrone_driver::DroneLink::Params lp;
+  lp.model = 1;
+  lp.video_codec = ardrone_protocol::kCodecUvlc;
+  lp.codec_fps = 15;
+  ardrone_driver::DroneLink link(lp);
+  std::vector<ardrone_driver::LinkEvent> events;
+  const Clock::time_point t0 = Clock::now();
+  ASSERT_TRUE(runSession(
+      emulator.get(), &link, t0,
+      [&link](double now)
+      { return link.state(now) == ardrone_driver::LinkState::kConnected && !link.handshake().busy(); },
+      15.0, &events));
+  const EmulatorStatus s = emulator->status();
+  EXPECT_EQ(s.firmware.config_rejected, 0u) << s.last_config_rejection;
+  EXPECT_EQ(link.handshake().acknowledgedCount(), link.startupConfig().size());
+  EXPECT_EQ(link.activeVideoChannel(), 1);
+  emulator->inspect(
+      [](const ardrone_sim::Simulator& sim, const DroneFirmware& fw)
+      {
+        EXPECT_EQ(fw.config().get("video:video_codec"), "32");
+        EXPECT_EQ(sim.videoChannel(), 1);
+      });
+}
+
+// AR.Drone 1.0 (drone_model 1): full navdata carries no magnetometer or pressure block, and the UDP
+// video link
+// (wake-up byte, UVLC decoder) receives the pictures of the active channel: 176x144 on the bottom
+// channel, then 320x240 with the bottom inset on channel 2, each decoded close to the picture the
+// emulator composed (PSNR against its stream callback).
+TEST(EmulatorModel1, NavdataAndUvlcVideoOverUdp)
+{
+  std::mutex mutex;
+  std::map<uint32_t, cv::Mat> streamed;
+  auto emulator = makeEmulator(
+      false,
+      [&](const ardrone_sim::CameraFrame& f, const cv::Mat& picture)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        streamed[f.frame_number] = picture.clone();
+      },
+      1);
+  const Clock::time_point t0 = Clock::now();
+  // Full navdata of a 1.0: no pressure, magnetometer, wind or HD-recording block.
+  Client client(*emulator);
+  client.configureFullNavdata();
+  NavdataPacket p;
+  ASSERT_TRUE(client.waitFor([](const NavdataPacket& q) { return q.demo.has_value(); }, 2.0, &p));
+  EXPECT_TRUE(p.phys_measures.has_value());
+  EXPECT_FALSE(p.magneto.has_value());
+  EXPECT_FALSE(p.pressure_raw.has_value());
+  EXPECT_FALSE(p.wind_speed.has_value());
+  EXPECT_FALSE(p.kalman_pressure.has_value());
+  EXPECT_FALSE(p.hdvideo_stream.has_value());
+
+  ardrone_driver::UvlcVideoLink::Params vp;
+  vp.drone_ip = "127.0.0.1";
+  vp.drone_port = emulator->videoPort();
+  vp.local_ip = "127.0.0.1";
+  ardrone_driver::UvlcVideoLink video(vp);
+  // Pictures of `channel` until `count` decoded; returns the worst PSNR against the composed one.
+  auto receive = [&](int count, int width, int height, int* decoded) -> double
+  {
+    double worst = 1e9;
+    *decoded = 0;
+    const Clock::time_point start = Clock::now();
+    ardrone_protocol::YuvPicture picture;
+    while (*decoded < count && seconds(start) < 10.0)
+    {
+      client.send(client.encoder.comwdg());  // keep the AT link alive
+      if (video.poll(seconds(t0), 0.05, picture) != ardrone_driver::UvlcVideoLink::Event::kPicture)
+      {
+        continue;
+      }
+      if (picture.header.width != width)
+      {
+        continue;  // a picture of the previous channel still in flight
+      }
+      EXPECT_EQ(picture.header.height, height);
+      std::vector<uint8_t> rgb;
+      EXPECT_TRUE(ardrone_protocol::rgbFromYuv(picture, 0, 0, width, height, rgb));
+      std::lock_guard<std::mutex> lock(mutex);
+      const auto it = streamed.find(picture.header.frame_number);
+      if (it == streamed.end() || it->second.cols != width || rgb.empty())
+      {
+        ADD_FAILURE() << "frame " << picture.header.frame_number << " was never composed at " << width << " px";
+        return 0.0;
+      }
+      worst = std::min(worst, psnr(cv::Mat(height, width, CV_8UC3, rgb.data()), it->second));
+      ++*decoded;
+    }
+    return worst;
+  };
+  int decoded = 0;
+  const double bottom_psnr = receive(10, 176, 144, &decoded);
+  EXPECT_EQ(decoded, 10);
+  EXPECT_GT(bottom_psnr, 30.0) << "decoded vs the composed 176x144 picture";
+  std::cout << "model 1, channel 1: worst PSNR of 10 UVLC pictures " << bottom_psnr << " dB\n";
+  EXPECT_GE(video.wakeupsSent(), 1u);
+  EXPECT_EQ(video.decoder().totalErrors(), 0u);
+
+  // Picture-in-picture, large front with the bottom inset: 320x240 pictures.
+  client.send(client.encoder.config("video:video_channel", "2"));
+  const double pip_psnr = receive(5, 320, 240, &decoded);
+  EXPECT_EQ(decoded, 5);
+  EXPECT_GT(pip_psnr, 30.0) << "decoded vs the composed 320x240 picture";
+  std::cout << "model 1, channel 2: worst PSNR of 5 UVLC pictures " << pip_psnr << " dB\n";
+  const EmulatorStatus s = emulator->status();
+  EXPECT_EQ(s.video_channel, 2);
+  EXPECT_TRUE(s.video_connected);
+  EXPECT_EQ(s.video_encode_errors, 0u);
 }
 
 }  // namespace

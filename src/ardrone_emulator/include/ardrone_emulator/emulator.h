@@ -20,6 +20,7 @@
 #include "ardrone_emulator/firmware.h"
 #include "ardrone_emulator/sockets.h"
 #include "ardrone_emulator/video_stream.h"
+#include "ardrone_protocol/uvlc_video_server.h"
 #include "ardrone_sim/simulator.h"
 
 namespace ardrone_emulator
@@ -48,7 +49,8 @@ struct EmulatorStatus
   uint64_t pacing_resets = 0;   // fell more than max_lag_s behind: pacing restarted
   double max_lateness_s = 0.0;  // worst step start after its due time
   uint64_t navdata_send_errors = 0;
-  // Video (TCP 5555).
+  // Video (TCP 5555 on a 2.0; UDP 5555 on a 1.0, where a connection is a wake-up byte received and
+  // every picture is intra).
   bool video_connected = false;
   uint64_t video_connections = 0;
   uint64_t video_frames_in = 0;       // camera frames delivered by the simulator
@@ -65,12 +67,14 @@ struct EmulatorStatus
   uint64_t config_dumps_sent = 0;
 };
 
-// The fake AR.Drone 2.0 on the network: the Simulator at wall-clock rate behind DroneFirmware,
+// The fake AR.Drone 2.0 (or 1.0, drone_model 1) on the network: the Simulator at wall-clock rate behind DroneFirmware,
 // with the drone's sockets (docs/PROTOCOL.md §1.1), bound on params.bind_ip:
 //  - the drone thread: every 5 ms step of wall time, reads the AT (UDP) and navdata-port (UDP)
 //    datagrams that arrived, steps the firmware and sends the navdata packet that is due; the
 //    time between steps is spent waiting on both sockets, so a command is applied within 5 ms;
-//  - the video thread: accepts one client on TCP video_port, encodes the delivered frames of the
+//  - the video thread (AR.Drone 1.0, drone_model 1: UDP video_port, UVLC pictures of the active
+//    channel, 0..3 with the picture-in-picture modes, to the sender of the last wake-up byte;
+//    docs/VIDEO_ARDRONE1.md); on a 2.0: accepts one client on TCP video_port, encodes the delivered frames of the
 //    active camera (H264Encoder, the 640x360 stream picture) and writes them as PaVE frames; a new
 //    client gets an IDR first; frames are skipped above video:codec_fps and when the client is
 //    slower than the camera (latency before completeness, as the SDK's TCP stage);
@@ -84,7 +88,7 @@ struct EmulatorStatus
 class Emulator
 {
 public:
-  // Takes the simulator. Throws std::invalid_argument for bad params or a non-2.0 simulator.
+  // Takes the simulator. Throws std::invalid_argument for bad params or a drone_model other than 1, 2.
   Emulator(std::unique_ptr<ardrone_sim::Simulator> sim, const EmulatorParams& params);
   ~Emulator();
   Emulator(const Emulator&) = delete;
@@ -106,7 +110,8 @@ public:
   // node publishes the ground truth from it). Set before start().
   void setStepCallback(std::function<void(const ardrone_sim::DroneState& truth)> callback);
   // Called by the video thread with each camera frame and the stream picture made of it, before
-  // it is encoded (tests compare decoded pictures with it). Set before start().
+  // it is encoded (tests compare decoded pictures with it): 640x360 on a 2.0; on a 1.0 the picture
+  // of the channel (320x240 or 176x144, insets composed in). Set before start().
   void setStreamCallback(
       std::function<void(const ardrone_sim::CameraFrame& frame, const cv::Mat& stream_rgb)> callback);
 
@@ -144,11 +149,13 @@ private:
     double delivered_s = 0.0;  // wall clock (monotonic) when the simulator delivered it
     int codec_fps = 30;
     int bitrate_kbps = 2000;
+    int video_channel = 0;  // video:video_channel when the frame was delivered
   };
 
   double monoNow() const;
   void droneLoop();
   void videoLoop();
+  void uvlcVideoLoop();
   void controlLoop();
   void readUdp(double now_s);
 
@@ -160,6 +167,8 @@ private:
   UdpPort navdata_socket_;
   UdpPort at_socket_;
   TcpListener video_listener_;
+  std::unique_ptr<ardrone_protocol::UvlcVideoServer> uvlc_server_;  // AR.Drone 1.0: UDP video
+  bool ardrone1_ = false;
   TcpListener control_listener_;
   uint16_t navdata_port_ = 0;
   uint16_t at_port_ = 0;

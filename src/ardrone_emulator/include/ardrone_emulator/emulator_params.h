@@ -27,7 +27,7 @@ struct EmulatorParams
   std::string bind_ip = "127.0.0.1";
   int navdata_port = 5554;  // UDP: trigger in, navdata out
   int at_port = 5556;       // UDP: AT commands in
-  int video_port = 5555;    // TCP: PaVE + H.264
+  int video_port = 5555;    // TCP: PaVE + H.264 (AR.Drone 2.0); UDP: UVLC after a wake-up byte (1.0)
   int control_port = 5559;  // TCP: configuration dump (AT*CTRL=4)
   // No AT command for this long -> state bit 30 (com watchdog), hover, navdata sequence restarts.
   double com_watchdog_s = 0.05;
@@ -40,8 +40,9 @@ struct EmulatorParams
   // H.264 stream: frames between IDR frames, and the initial video:bitrate / video:max_bitrate.
   int video_gop_frames = 30;
   int video_bitrate_kbps = 2000;
-  // Reported in the configuration dump (general:num_version_soft, general:ardrone_name).
-  std::string firmware_version = "2.4.8";
+  // Reported in the configuration dump (general:num_version_soft, general:ardrone_name); an empty
+  // firmware_version reports the model's last release (1.11.5 on an AR.Drone 1.0, 2.4.8 on a 2.0).
+  std::string firmware_version;
   std::string drone_name = "ardrone_emulator";
   // camera_info YAMLs the driver is given for the emulated cameras (relative paths: against the
   // node's config_dir; "" = no check). The node warns at start-up when they do not describe the
@@ -71,7 +72,7 @@ struct EmulatorConfig
 EmulatorParams emulatorParamsFromYaml(const YAML::Node& node, std::vector<std::string>* unknown_keys);
 
 // Reads the node's whole parameter tree: config/sim.yaml's layout plus `emulator:`. Throws
-// std::invalid_argument (also for drone_model != 2: only the AR.Drone 2.0 protocol is emulated).
+// std::invalid_argument (also for a drone_model other than 1 and 2).
 EmulatorConfig emulatorConfigFromYaml(const YAML::Node& root, std::vector<std::string>* unknown_keys);
 
 const char* toString(ComLostAction action);

@@ -158,6 +158,9 @@ public:
   {
     return pcmd_sequence_;
   }
+  // True when the simulator is an AR.Drone 1.0 (drone_model 1): UVLC video over UDP, channels
+  // 0..3, no magnetometer or pressure navdata.
+  bool ardrone1() const;
   // video:codec_fps, and the encoder bitrate the configuration asks for (kbit/s).
   int codecFps() const;
   int videoBitrateKbps() const;

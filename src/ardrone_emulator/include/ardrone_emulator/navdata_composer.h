@@ -24,6 +24,14 @@ constexpr uint32_t kEmulatedNavdataOptions =
     (1u << ardrone_protocol::kTagKalmanPressure) | (1u << ardrone_protocol::kTagHdVideoStream) |
     (1u << ardrone_protocol::kTagWifi);
 
+// The blocks an AR.Drone 1.0 firmware sends: the 2.0 added the pressure sensor and the magnetometer
+// (pressure_raw, magneto, and the wind_speed and kalman_pressure estimates built on them) and the
+// USB recording stream (hdvideo_stream); a 1.0 has none of them (docs/PROTOCOL.md §4).
+constexpr uint32_t kArdrone1NavdataOptions =
+    kEmulatedNavdataOptions & ~((1u << ardrone_protocol::kTagPressureRaw) | (1u << ardrone_protocol::kTagMagneto) |
+                                (1u << ardrone_protocol::kTagWindSpeed) | (1u << ardrone_protocol::kTagKalmanPressure) |
+                                (1u << ardrone_protocol::kTagHdVideoStream));
+
 // What the firmware knows besides the simulator's sample: header fields, the command it is
 // executing and a few counters.
 struct NavdataContext

@@ -81,13 +81,15 @@ EmulatorNode::EmulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   last_diag_time_ = ros::WallTime::now();
   diagnostics_timer_ = nh_.createSteadyTimer(ros::WallDuration(kDiagnosticsPeriodS),
                                              [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
-  ROS_INFO_STREAM_NAMED("startup", "ardrone_emulator: AR.Drone 2.0 in '"
-                                       << world_file << "' on " << config_.emulator.bind_ip << ": navdata UDP "
-                                       << emulator_->navdataPort() << ", AT UDP " << emulator_->atPort()
-                                       << ", video TCP " << emulator_->videoPort() << ", control TCP "
-                                       << emulator_->controlPort() << "; seed " << config_.sim.sim.seed << ", noise "
-                                       << (config_.sim.sim.noise.enabled ? "on" : "off") << ", com lost -> "
-                                       << toString(config_.emulator.com_lost_action));
+  const bool ardrone1 = config_.sim.sim.sensors.drone_model == 1;
+  ROS_INFO_STREAM_NAMED(
+      "startup", "ardrone_emulator: AR.Drone "
+                     << (ardrone1 ? "1.0" : "2.0") << " in '" << world_file << "' on " << config_.emulator.bind_ip
+                     << ": navdata UDP " << emulator_->navdataPort() << ", AT UDP " << emulator_->atPort()
+                     << (ardrone1 ? ", video UDP (UVLC) " : ", video TCP ") << emulator_->videoPort()
+                     << ", control TCP " << emulator_->controlPort() << "; seed " << config_.sim.sim.seed << ", noise "
+                     << (config_.sim.sim.noise.enabled ? "on" : "off") << ", com lost -> "
+                     << toString(config_.emulator.com_lost_action));
 }
 
 EmulatorNode::~EmulatorNode()
@@ -106,8 +108,11 @@ void EmulatorNode::checkCalibrations()
   {
     const ardrone_sim::CameraSetup& setup =
         cam.first == ardrone_sim::CameraId::kBottom ? config_.sim.sim.bottom_camera : config_.sim.sim.front_camera;
-    const visual_map::CameraIntrinsics stream = streamIntrinsics(
-        ardrone_sim::resolveCamera(cam.first, config_.sim.sim.sensors.drone_model, setup).intrinsics());
+    // A 2.0 streams every camera as its 640x360 picture; a 1.0 sends the camera images themselves
+    // (front 320x240, bottom 176x144, the simulator's sizes for drone_model 1).
+    const int model = config_.sim.sim.sensors.drone_model;
+    const visual_map::CameraIntrinsics camera = ardrone_sim::resolveCamera(cam.first, model, setup).intrinsics();
+    const visual_map::CameraIntrinsics stream = model == 1 ? camera : streamIntrinsics(camera);
     ROS_INFO_NAMED("startup", "ardrone_emulator: %s camera streamed as %dx%d, fx %.3f fy %.3f cx %.3f cy %.3f px",
                    toString(cam.first), stream.width_px, stream.height_px, stream.fx, stream.fy, stream.cx, stream.cy);
     if (cam.second->empty())

@@ -82,6 +82,34 @@ TEST(EmulatorConfig, ShippedCalibrationsDescribeTheStreamOfTheConfiguredCameras)
   }
 }
 
+// The AR.Drone 1.0 (drone_model 1) sends its camera images unscaled: the shipped 1.0 calibrations are
+// the simulated cameras' own intrinsics (bottom 176x144, front 320x240).
+TEST(EmulatorConfig, ShippedArdrone1CalibrationsDescribeTheSimulatedCameras)
+{
+  YAML::Node root = shippedTree();
+  root["drone_model"] = 1;
+  EmulatorConfig c = emulatorConfigFromYaml(root, nullptr);
+  ardrone_sim::loadCalibrations(&c.sim);
+  ASSERT_EQ(c.sim.sim.sensors.drone_model, 1);
+  const struct
+  {
+    ardrone_sim::CameraId id;
+    const ardrone_sim::CameraSetup& setup;
+    const char* file;
+    int width;
+  } cams[] = {{ardrone_sim::CameraId::kBottom, c.sim.sim.bottom_camera, "ardrone1_bottom_emulated.yaml", 176},
+              {ardrone_sim::CameraId::kFront, c.sim.sim.front_camera, "ardrone1_front_emulated.yaml", 320}};
+  for (const auto& cam : cams)
+  {
+    const visual_map::CameraIntrinsics camera = ardrone_sim::resolveCamera(cam.id, 1, cam.setup).intrinsics();
+    EXPECT_EQ(camera.width_px, cam.width);
+    const visual_map::CameraIntrinsics shipped =
+        ardrone_sim::loadCameraCalibration(std::string(kPackageConfigDir) + "/" + cam.file);
+    EXPECT_EQ(compareIntrinsics(shipped, camera, 1e-3), "") << cam.file << "; regenerate with:\n"
+                                                            << cameraInfoYaml(camera, "ardrone_x");
+  }
+}
+
 TEST(EmulatorConfig, BadValuesAreRefusedNamingTheKey)
 {
   expectInvalid("navdata_port", "70000", "navdata_port");
@@ -94,7 +122,7 @@ TEST(EmulatorConfig, BadValuesAreRefusedNamingTheKey)
   expectInvalid("demo_subsampling", "0", "demo_subsampling");
 
   YAML::Node root = shippedTree();
-  root["drone_model"] = 1;
+  root["drone_model"] = 3;
   EXPECT_THROW(emulatorConfigFromYaml(root, nullptr), std::invalid_argument);
 
   root = shippedTree();

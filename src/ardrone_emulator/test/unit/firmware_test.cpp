@@ -35,10 +35,11 @@ std::shared_ptr<ardrone_sim::World> gymWorld()
 // A firmware over a quiet simulator, a navdata client and an AT client on one host.
 struct Rig
 {
-  explicit Rig(bool noise = false)
+  explicit Rig(bool noise = false, int drone_model = 2)
   {
     ardrone_sim::SimParams p;
     p.noise.enabled = noise;
+    p.sensors.drone_model = drone_model;
     sim = std::make_unique<ardrone_sim::Simulator>(p, gymWorld());
     firmware = std::make_unique<DroneFirmware>(sim.get(), EmulatorParams());
     firmware->onNavdataDatagram(ardrone_protocol::kNavdataTrigger, 4, navdata_client, now);
@@ -459,6 +460,63 @@ TEST(Firmware, MulticonfigKeysNeedTheActiveIds)
   rig.at(rig.encoder.config("control:outdoor", "FALSE"));  // COMMON keys need no ids
   EXPECT_EQ(rig.firmware->counters().config_rejected, 4u);
   EXPECT_EQ(rig.firmware->counters().config_applied, 6u);
+}
+
+// drone_model 1: the AR.Drone 1.0's configuration (UVLC at 15 fps, firmware 1.x), its four video
+// channels (2 and 3 picture-in-picture), UVLC the only codec taken, and full navdata without the
+// blocks of the 2.0's sensors.
+TEST(Firmware, Ardrone1KeysChannelsAndNavdata)
+{
+  Rig rig(false, 1);
+  EXPECT_TRUE(rig.firmware->ardrone1());
+  EXPECT_EQ(rig.firmware->config().get("video:video_codec"), "32");
+  EXPECT_EQ(rig.firmware->codecFps(), 15);
+  EXPECT_EQ(rig.firmware->config().get("general:num_version_soft").substr(0, 2), "1.");
+  for (const char* channel : {"2", "3", "0", "1"})
+  {
+    rig.at(rig.encoder.config("video:video_channel", channel));
+    EXPECT_EQ(rig.sim->videoChannel(), std::stoi(channel)) << rig.firmware->lastConfigRejection();
+  }
+  rig.at(rig.encoder.config("video:video_channel", "4"));  // next
+  EXPECT_EQ(rig.sim->videoChannel(), 2);
+  rig.at(rig.encoder.config("video:video_channel", "5"));
+  EXPECT_NE(rig.firmware->lastConfigRejection().find("AR.Drone 1.0"), std::string::npos);
+  EXPECT_EQ(rig.sim->videoChannel(), 2);
+  // video_codec is a multiconfig key: inside a session, 32 is taken, P264 and H.264 refused by name.
+  const std::string ses = "2236dff2", usr = "c84c5bf0", app = "a7b2b6c2";
+  for (const char* k : {"custom:session_id", "custom:profile_id", "custom:application_id"})
+  {
+    const std::string id =
+        std::string(k) == "custom:session_id" ? ses : (std::string(k) == "custom:profile_id" ? usr : app);
+    rig.configWithIds(ses, usr, app, k, id);
+  }
+  const uint64_t rejected = rig.firmware->counters().config_rejected;
+  rig.configWithIds(ses, usr, app, "video:video_codec", "32");
+  EXPECT_EQ(rig.firmware->counters().config_rejected, rejected) << rig.firmware->lastConfigRejection();
+  rig.configWithIds(ses, usr, app, "video:video_codec", "64");
+  EXPECT_NE(rig.firmware->lastConfigRejection().find("P264"), std::string::npos);
+  rig.configWithIds(ses, usr, app, "video:video_codec", "129");
+  EXPECT_EQ(rig.firmware->counters().config_rejected, rejected + 2);
+  EXPECT_EQ(rig.firmware->config().get("video:video_codec"), "32");
+
+  rig.fullNavdata();
+  const NavdataPacket p = decode(nextPacket(&rig));
+  EXPECT_FALSE(p.hasState(ardrone_protocol::kStateNavdataBootstrap));
+  EXPECT_TRUE(p.demo.has_value());
+  EXPECT_TRUE(p.phys_measures.has_value());
+  EXPECT_TRUE(p.altitude.has_value());
+  EXPECT_FALSE(p.magneto.has_value());
+  EXPECT_FALSE(p.pressure_raw.has_value());
+  EXPECT_FALSE(p.wind_speed.has_value());
+  EXPECT_FALSE(p.kalman_pressure.has_value());
+  EXPECT_FALSE(p.hdvideo_stream.has_value());
+  // Full navdata at the model rate, one packet per 5 ms step, as on a 2.0.
+  int packets = 0;
+  for (int i = 0; i < 200; ++i)
+  {
+    packets += rig.step().navdata.empty() ? 0 : 1;
+  }
+  EXPECT_EQ(packets, 200);
 }
 
 TEST(Firmware, ForeignMalformedAndOverlongDatagramsAreCountedAndIgnored)
