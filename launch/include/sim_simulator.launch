@@ -5,6 +5,7 @@
 <launch>
   <arg name="world_file" doc="world YAML (config/worlds/*.yaml)"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second"/>
+  <arg name="model" default="" doc="AR.Drone generation, 1 or 2 ('' = config's drone_model)"/>
   <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
   <arg name="start_y" default="0.0"/>
   <arg name="start_yaw" default="0.0" doc="take-off heading, rad"/>
@@ -16,6 +17,7 @@
     <param name="config_dir" value="$(dirname)/../../config"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="speed" type="double" value="$(arg speed)"/>
+    <param if="$(eval arg('model') != '')" name="drone_model" type="int" value="$(arg model)"/>
     <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
     <param name="initial_pose/y" type="double" value="$(arg start_y)"/>
     <param name="initial_pose/yaw" type="double" value="$(arg start_yaw)"/>
