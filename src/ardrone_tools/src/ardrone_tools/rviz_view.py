@@ -10,7 +10,7 @@ each display of the configuration is recognised by its colour:
   ekf       the EKF's trail (/ardrone_ekf/odometry arrows, red-orange 255,25,0, shaded)
   truth     the ground-truth trail (/ground_truth/odometry arrows, green 0,200,0, shaded)
   matches   the localizer's matches (/localizer/matches: search window blue 0,0,255, inlier lines
-            green 0,255,0, outliers red)
+            green 0,255,0; lines only, as the elevation voxels near the floor are blue boxes)
   cells     the feature cells (/visual_map/features, magenta 255,0,255)
 
 Screenshots are taken with ImageMagick's `import -window root` on $DISPLAY (Xvfb under xvfb-run,
@@ -38,17 +38,51 @@ def grab(path, display=None):
     return path
 
 
-def view_box(rgb, background=BACKGROUND, tol=4, min_fraction=0.25):
-    """(x0, y0, x1, y1) of the 3-D view: the rows and columns where the background colour is at least
-    min_fraction of the pixels; None when there is none (rviz has not drawn yet)."""
+def _longest_run(flags):
+    """(first, last + 1) of the longest run of True in a 1-D boolean array, or None."""
+    best, start = None, None
+    for i, f in enumerate(list(flags) + [False]):
+        if f and start is None:
+            start = i
+        elif not f and start is not None:
+            if best is None or i - start > best[1] - best[0]:
+                best = (start, i)
+            start = None
+    return best
+
+
+def view_box(rgb, background=BACKGROUND, tol=4, min_fraction=0.05, min_size=50):
+    """(x0, y0, x1, y1) of the 3-D view, or None when rviz has not drawn it yet: its columns are the
+    longest run of columns where the background colour is at least min_fraction of the pixels (the
+    panels beside it never show it); its rows the longest run of rows, within those columns, that are
+    not mostly the light grey of Qt's menu, tool and status bars."""
     import numpy as np
 
-    bg = (np.abs(rgb.astype(np.int16) - np.array(background, dtype=np.int16)).max(axis=2) <= tol)
-    cols = np.nonzero(bg.mean(axis=0) >= min_fraction)[0]
-    rows = np.nonzero(bg.mean(axis=1) >= min_fraction)[0]
-    if len(cols) < 50 or len(rows) < 50:
+    c = rgb.astype(np.int16)
+    bg = np.abs(c - np.array(background, dtype=np.int16)).max(axis=2) <= tol
+    # A line drawn along a column of the view (an axis, a path) must not split it: gaps of a few
+    # columns are closed.
+    flags = bg.mean(axis=0) >= min_fraction
+    padded = np.concatenate([np.zeros(8, bool), flags, np.zeros(8, bool)])
+    near = np.array([padded[i:i + 8].any() and padded[i + 9:i + 17].any() for i in range(len(flags))])
+    cols = _longest_run(flags | near)
+    if cols is None or cols[1] - cols[0] < min_size:
         return None
-    return int(cols[0]), int(rows[0]), int(cols[-1]) + 1, int(rows[-1]) + 1
+    part = c[:, cols[0]:cols[1]]
+    ui = (part.min(axis=2) >= 200) & ((part.max(axis=2) - part.min(axis=2)) <= 20)
+    rows = _longest_run(ui.mean(axis=1) < 0.5)
+    if rows is None or rows[1] - rows[0] < min_size:
+        return None
+    return int(cols[0]), int(rows[0]), int(cols[1]), int(rows[1])
+
+
+def thin(mask):
+    """The pixels of mask in lines at most 2 px wide (mask minus its morphological opening by 3x3)."""
+    import cv2
+    import numpy as np
+
+    m = mask.astype(np.uint8)
+    return mask & (cv2.morphologyEx(m, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)) == 0)
 
 
 def classify(rgb):
@@ -63,7 +97,8 @@ def classify(rgb):
         "path": (r >= 200) & (g >= 200) & (b <= 80),
         "ekf": (r >= 120) & (g <= 0.35 * r) & (b <= 0.35 * r),
         "truth": (g >= 90) & (g <= 235) & (r <= 0.3 * g) & (b <= 0.3 * g),
-        "matches": ((b >= 200) & (r <= 60) & (g <= 60)) | ((g >= 240) & (r <= 60) & (b <= 60)),
+        # Lines only: the elevation voxels low over the floor are blue boxes (filled areas).
+        "matches": thin(((b >= 200) & (r <= 60) & (g <= 60)) | ((g >= 240) & (r <= 60) & (b <= 60))),
         "cells": (r >= 200) & (b >= 200) & (g <= 80),
     }
     display = np.zeros(r.shape, dtype=bool)
