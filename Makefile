@@ -5,7 +5,7 @@ export PATH := /usr/bin:$(PATH)
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: deps build test lint bench fuzz clean
+.PHONY: deps build test lint bench fuzz demo clean
 
 deps:
 	scripts/install-deps
@@ -25,6 +25,10 @@ bench: deps
 
 fuzz: deps
 	scripts/fuzz
+
+# The paper's experiments on the simulator, headless, results in results/demo/ (RVIZ=1: rviz live).
+demo:
+	scripts/demo
 
 clean:
 	rm -rf build devel install

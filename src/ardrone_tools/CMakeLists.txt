@@ -50,6 +50,10 @@ catkin_install_python(PROGRAMS scripts/localization_experiment scripts/map_accur
   scripts/convert_autonomy_bag scripts/run_metrics scripts/bench_autonomy_bridge
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+# make demo's results table and rviz screenshots (scripts/demo, test/test_rviz_screenshot.py).
+catkin_install_python(PROGRAMS scripts/demo_report scripts/rviz_screenshot
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
 # Dead reckoning of a flight with the EKF core on the simulator core, per-round consistency table.
 add_executable(ekf_consistency src/tools/ekf_consistency_main.cpp)
 target_link_libraries(ekf_consistency ${PROJECT_NAME}_core)
