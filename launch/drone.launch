@@ -15,7 +15,7 @@
      /autopilot/start arrives. -->
 <launch>
   <arg name="drone_ip" default="192.168.1.1" doc="IPv4 address of the drone (its access point: 192.168.1.1)"/>
-  <arg name="model" default="2" doc="AR.Drone generation: 1 or 2 (1.0 video is not decoded)"/>
+  <arg name="model" default="2" doc="AR.Drone generation: 1 (UVLC video) or 2 (H.264)"/>
   <arg name="camera" default="bottom" doc="camera to stream: bottom (mapping) or front"/>
   <arg name="ekf" default="true" doc="run the EKF (launch/include/ekf.launch)"/>
   <arg name="localization" default="true" doc="false: the EKF ignores /localizer/pose (dead reckoning only)"/>

@@ -7,6 +7,7 @@ ardrone_tools/rviz_view.py), then stops the flight. rviz draws slowly with softw
 loaded machine: it gets up to 120 s."""
 import json
 import os
+import re
 import shutil
 import subprocess
 
@@ -30,10 +31,17 @@ def test_rviz_shows_the_floor_the_paths_and_the_matches(tmp_path):
     cmd = ["xvfb-run", "-a", "-s", "-screen 0 1400x900x24", "rosrun", "ardrone_tools", "rviz_screenshot",
            "--out", shot, "--timeout", "120", "--log", str(tmp_path / "launch.log"), "--require"] + REQUIRED + \
         ["--"] + launch
-    proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=240)
-    print(proc.stdout[-3000:])
-    with open(os.path.splitext(shot)[0] + ".json") as fh:
-        measured = json.load(fh)
+    for attempt in range(2):
+        proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=240)
+        print(proc.stdout[-3000:])
+        with open(os.path.splitext(shot)[0] + ".json") as fh:
+            measured = json.load(fh)
+        # rviz (software OpenGL under Xvfb) has been seen to crash at start on a loaded machine, before
+        # drawing anything: once more then. A view drawn without the displays fails at once.
+        with open(str(tmp_path / "launch.log")) as fh:
+            crashed = re.search(r"\[rviz-\d+\] process has died", fh.read()) is not None and measured["view"] is None
+        if not crashed:
+            break
     assert proc.returncode == 0, (measured, proc.stdout[-3000:])
     assert measured["missing"] == [] and measured["view"] is not None, measured
     # Measured on the integrated stack: floor 27000-56000 px, floor_centre 0.5, path/trails 500-1500 px,
