@@ -18,8 +18,8 @@
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
-  <arg name="model" default="2"
-       doc="AR.Drone generation the simulator models: 1 (the paper's drone: bottom camera 176x144, no magnetometer) or 2 (320x240)"/>
+  <arg name="model" default=""
+       doc="AR.Drone generation the simulator models: 1 (the paper's drone: bottom camera 176x144, no magnetometer) or 2 (320x240); '' = config/sim.yaml's drone_model (2)"/>
   <arg name="emulate_protocol" default="false"
        doc="true: ardrone_emulator's protocol emulator + the real ardrone_driver_node instead of ardrone_sim_node (wall clock: speed is ignored)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>
