@@ -166,7 +166,7 @@ if(CATKIN_ENABLE_TESTING)
   # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
   # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).
   add_executable(bench_emulator bench/bench_emulator.cpp)
-  target_link_libraries(bench_emulator ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
+  target_link_libraries(bench_emulator ardrone_video_core ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
   target_include_directories(bench_emulator SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
   target_compile_options(bench_emulator PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})

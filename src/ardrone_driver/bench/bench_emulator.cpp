@@ -3,7 +3,10 @@
 // this process receives the navdata and the video stream with the driver's own decoders. Reports
 // the navdata rate and its worst gap, the video frame rate decoded, the encoder's time per frame,
 // the delay from the simulator delivering a frame to its decoded picture, the H.264 bitrate, and
-// the drone thread's pacing. Prints a table and writes DIR/emulator.json.
+// the drone thread's pacing. Prints a table and writes DIR/emulator.json. The same for an emulated
+// AR.Drone 1.0 (drone_model 1: UVLC pictures over UDP, decoded by the driver's UvlcVideoLink, with
+// their PSNR against the pictures the emulator composed) in DIR/emulator_model1.json. --model 1|2
+// runs one of them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,10 +23,13 @@
 #include <vector>
 
 #include "ardrone_driver/drone_link.h"
+#include "ardrone_driver/uvlc_video_link.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_emulator/emulator.h"
+#include "ardrone_protocol/config_keys.h"
 #include "ardrone_protocol/net.h"
 #include "ardrone_protocol/pave.h"
+#include "ardrone_protocol/uvlc_codec.h"
 
 namespace
 {
@@ -33,31 +39,15 @@ double secondsSince(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-}  // namespace
 
-int main(int argc, char** argv)
+// One run against an emulated AR.Drone `model` (1 or 2); 0 on success.
+int runBench(int model, double duration_s, const std::string& out_dir)
 {
-  std::string out_dir = ".";
-  double duration_s = 10.0;
-  for (int i = 1; i < argc; ++i)
-  {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc)
-    {
-      duration_s = std::atof(argv[++i]);
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--seconds S]\n", argv[0]);
-      return 2;
-    }
-  }
+  const bool ardrone1 = model == 1;
   try
   {
     ardrone_sim::SimParams sp;  // all noise on, bottom camera 15 fps as config/sim.yaml
+    sp.sensors.drone_model = model;
     auto world = std::make_shared<ardrone_sim::World>(
         ardrone_sim::loadWorld(std::string(ARDRONE_CONFIG_DIR) + "/worlds/gym.yaml"));
     ardrone_emulator::EmulatorParams ep;
@@ -65,11 +55,20 @@ int main(int argc, char** argv)
     ardrone_emulator::Emulator emulator(std::make_unique<ardrone_sim::Simulator>(sp, world), ep);
     std::mutex mutex;
     std::map<uint32_t, Clock::time_point> streamed_at;  // frame number -> handed to the encoder
+    std::map<uint32_t, cv::Mat> composed;               // AR.Drone 1.0: frame number -> the picture sent
     emulator.setStreamCallback(
-        [&](const ardrone_sim::CameraFrame& f, const cv::Mat&)
+        [&](const ardrone_sim::CameraFrame& f, const cv::Mat& picture)
         {
           std::lock_guard<std::mutex> lock(mutex);
           streamed_at[f.frame_number] = Clock::now();
+          if (ardrone1)
+          {
+            composed[f.frame_number] = picture.clone();
+            while (composed.size() > 64)
+            {
+              composed.erase(composed.begin());
+            }
+          }
         });
     emulator.start();
 
@@ -80,8 +79,18 @@ int main(int argc, char** argv)
     at.bind("127.0.0.1", 0);
     ardrone_driver::DroneLink::Params lp;
     lp.codec_fps = 15;
+    if (ardrone1)
+    {
+      lp.model = 1;
+      lp.video_codec = ardrone_protocol::kCodecUvlc;
+    }
     ardrone_driver::DroneLink link(lp);
     ardrone_protocol::TcpClient video;
+    std::unique_ptr<ardrone_driver::UvlcVideoLink> uvlc;
+    ardrone_protocol::YuvPicture picture;
+    std::vector<uint8_t> rgb;
+    double psnr_sum = 0.0, psnr_min = 1e9;
+    uint64_t psnr_count = 0;
     ardrone_protocol::PaveParser parser;
     ardrone_driver::VideoDecoder decoder;
     std::vector<uint8_t> buffer(1 << 16);
@@ -112,7 +121,18 @@ int main(int argc, char** argv)
         {
           took_off = true;
           link.takeoff();
-          video.connect(ardrone_protocol::makeEndpoint("127.0.0.1", emulator.videoPort()), 1.0);
+          if (ardrone1)
+          {
+            ardrone_driver::UvlcVideoLink::Params vp;
+            vp.drone_ip = "127.0.0.1";
+            vp.drone_port = emulator.videoPort();
+            vp.local_ip = "127.0.0.1";
+            uvlc = std::make_unique<ardrone_driver::UvlcVideoLink>(vp);
+          }
+          else
+          {
+            video.connect(ardrone_protocol::makeEndpoint("127.0.0.1", emulator.videoPort()), 1.0);
+          }
         }
         if (took_off && now > 3.0)
         {
@@ -146,7 +166,35 @@ int main(int argc, char** argv)
           last_packet_s = t;
         }
       }
-      if (video.connected())
+      if (uvlc)
+      {
+        const uint64_t bytes_before = uvlc->bytes();
+        if (uvlc->poll(secondsSince(t0), 0.001, picture) == ardrone_driver::UvlcVideoLink::Event::kPicture && measuring)
+        {
+          ++images;
+          video_bytes += uvlc->bytes() - bytes_before;
+          const int w = picture.header.width;
+          const int h = picture.header.height;
+          std::lock_guard<std::mutex> lock(mutex);
+          const auto it = streamed_at.find(picture.header.frame_number);
+          if (it != streamed_at.end())
+          {
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - it->second).count();
+            delay_sum_ms += ms;
+            delay_max_ms = std::max(delay_max_ms, ms);
+          }
+          const auto c = composed.find(picture.header.frame_number);
+          if (c != composed.end() && c->second.cols == w && c->second.rows == h &&
+              ardrone_protocol::rgbFromYuv(picture, 0, 0, w, h, rgb))
+          {
+            const double db = ardrone_protocol::psnr8(rgb.data(), c->second.data, rgb.size());
+            psnr_sum += db;
+            psnr_min = std::min(psnr_min, db);
+            ++psnr_count;
+          }
+        }
+      }
+      else if (video.connected())
       {
         if (video.receive(buffer.data(), buffer.size(), size, 0.001) == ardrone_protocol::IoResult::kData)
         {
@@ -182,11 +230,11 @@ int main(int argc, char** argv)
     emulator.stop();
     if (!measuring || measured_s <= 0.0)
     {
-      std::fprintf(stderr, "bench_emulator: the driver session never connected\n");
+      std::fprintf(stderr, "bench_emulator: the driver session never connected (model %d)\n", model);
       return 1;
     }
 
-    const std::vector<std::pair<std::string, double>> figures = {
+    std::vector<std::pair<std::string, double>> figures = {
         {"navdata_rate_hz", packets / measured_s},
         {"navdata_max_gap_ms", max_gap_s * 1000.0},
         {"video_fps", images / measured_s},
@@ -200,22 +248,45 @@ int main(int argc, char** argv)
         {"config_rejected", static_cast<double>(s.firmware.config_rejected)},
         {"com_watchdog_events", static_cast<double>(s.firmware.com_watchdog_events)},
     };
-    std::printf("%-40s %12s\n", "figure", "value");
+    if (ardrone1)
+    {
+      figures.emplace_back("video_psnr_db_mean", psnr_count > 0 ? psnr_sum / psnr_count : 0.0);
+      figures.emplace_back("video_psnr_db_min", psnr_count > 0 ? psnr_min : 0.0);
+      figures.emplace_back("video_pictures_compared", static_cast<double>(psnr_count));
+      figures.emplace_back("video_uvlc_errors", uvlc ? static_cast<double>(uvlc->decoder().totalErrors()) : 0.0);
+    }
+    std::printf("AR.Drone %s\n%-40s %12s\n", ardrone1 ? "1.0 (drone_model 1, UVLC over UDP)" : "2.0", "figure",
+                "value");
     for (const auto& f : figures)
     {
       std::printf("%-40s %12.3f\n", f.first.c_str(), f.second);
     }
     std::filesystem::create_directories(out_dir);
-    const std::string path = out_dir + "/emulator.json";
+    const std::string path = out_dir + (ardrone1 ? "/emulator_model1.json" : "/emulator.json");
     std::ofstream json(path);
-    json << "{\n  \"description\": \"ardrone_emulator over loopback for " << measured_s
-         << " s of flight after ardrone_driver's DroneLink configured it (full navdata, bottom camera 15 fps, "
-            "all noise on): navdata packets per second received and the longest gap, pictures per second "
-            "decoded by the driver's decoder and their H.264 bitrate, the emulator's time per frame from the "
-            "camera picture to the PaVE frame (upscale, RGB->YUV, libx264), the delay from handing a frame to "
-            "the encoder to its decoded picture here, the drone thread's worst start after its 5 ms deadline and "
-            "its pacing restarts, configuration writes refused and com-watchdog trips\",\n"
-         << "  \"units\": \"Hz, ms, fps, kbit/s, counts\"";
+    if (ardrone1)
+    {
+      json << "{\n  \"description\": \"ardrone_emulator as an AR.Drone 1.0 (drone_model 1) over loopback for "
+           << measured_s
+           << " s of flight after ardrone_driver's DroneLink configured it in model 1 (full navdata, UVLC, bottom "
+              "camera 15 fps, all noise on): navdata packets per second and the longest gap, UVLC pictures per "
+              "second decoded by the driver's UvlcVideoLink (176x144) and their bitrate, the emulator's time per "
+              "picture (compose, RGB->YUV, UVLC encode, send), the delay from the encoder to the decoded picture "
+              "here, the decoded pictures' PSNR against the pictures the emulator composed, the drone thread's "
+              "pacing, configuration writes refused and com-watchdog trips\",\n"
+           << "  \"units\": \"Hz, ms, fps, kbit/s, dB, counts\"";
+    }
+    else
+    {
+      json << "{\n  \"description\": \"ardrone_emulator over loopback for " << measured_s
+           << " s of flight after ardrone_driver's DroneLink configured it (full navdata, bottom camera 15 fps, "
+              "all noise on): navdata packets per second received and the longest gap, pictures per second "
+              "decoded by the driver's decoder and their H.264 bitrate, the emulator's time per frame from the "
+              "camera picture to the PaVE frame (upscale, RGB->YUV, libx264), the delay from handing a frame to "
+              "the encoder to its decoded picture here, the drone thread's worst start after its 5 ms deadline and "
+              "its pacing restarts, configuration writes refused and com-watchdog trips\",\n"
+           << "  \"units\": \"Hz, ms, fps, kbit/s, counts\"";
+    }
     for (const auto& f : figures)
     {
       json << ",\n  \"" << f.first << "\": " << f.second;
@@ -229,4 +300,46 @@ int main(int argc, char** argv)
     return 1;
   }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string out_dir = ".";
+  double duration_s = 10.0;
+  int model = 0;  // both
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
+    {
+      out_dir = argv[++i];
+    }
+    else if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc)
+    {
+      duration_s = std::atof(argv[++i]);
+    }
+    else if (std::strcmp(argv[i], "--model") == 0 && i + 1 < argc)
+    {
+      model = std::atoi(argv[++i]);
+      if (model != 1 && model != 2)
+      {
+        std::fprintf(stderr, "bench_emulator: --model must be 1 or 2\n");
+        return 2;
+      }
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--out DIR] [--seconds S] [--model 1|2]\n", argv[0]);
+      return 2;
+    }
+  }
+  int rc = 0;
+  for (int m : {2, 1})
+  {
+    if (model == 0 || model == m)
+    {
+      rc |= runBench(m, duration_s, out_dir);
+    }
+  }
+  return rc;
 }
