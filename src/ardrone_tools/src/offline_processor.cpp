@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -73,21 +74,59 @@ constexpr char kCameraInfo[] = "/ardrone/bottom/camera_info";
 constexpr char kTruth[] = "/ground_truth/odometry";
 constexpr char kStatus[] = "/autopilot/status";
 
-// One frame's extraction, done by a worker: the features and the RGB image for the texture map.
+// CPU time of the calling thread (s): what each stage costs, whatever the machine's load.
+double threadCpuS()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// Adds the calling thread's CPU time spent in its scope to *total.
+class CpuScope
+{
+public:
+  explicit CpuScope(double* total) : total_(total), t0_(threadCpuS()) {}
+  ~CpuScope()
+  {
+    *total_ += threadCpuS() - t0_;
+  }
+  CpuScope(const CpuScope&) = delete;
+  CpuScope& operator=(const CpuScope&) = delete;
+
+private:
+  double* total_;
+  double t0_;
+};
+
+// One frame's extraction, done by a worker: the features, already through the nodes' message conversions
+// (the extractor's FrameFeatures, read back by the localizer and by the mapper), and the RGB image for the
+// texture map. Everything here depends on the image alone, so it is done ahead of the sequential estimator.
 struct Extraction
 {
   visual_map::ExtractStatus status = visual_map::ExtractStatus::kOk;
+  std::size_t keypoints = 0;
+  int width_px = 0;  // FrameFeatures' image size
+  int height_px = 0;
+  bool frame_ok = false;  // localizer::fromMsg
+  std::string frame_why;
+  localizer::Frame frame;
+  bool features_ok = false;  // visual_map's fromMsg, as the mapper reads its own message
+  std::string features_why;
   visual_map::FrameFeatureSet features;
+  visual_map::DescriptorLayout layout;
   cv::Mat rgb;
   bool rgb_ok = false;
   std::string error;
+  double cpu_s = 0.0;  // the worker's CPU time on this frame
 };
 
 // A fixed pool of workers, each with its own extractor (OpenCV's detectors are not shared between threads).
 class ExtractorPool
 {
 public:
-  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask)
+  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask, bool convert)
+      : convert_(convert)
   {
     for (int i = 0; i < threads; ++i)
     {
@@ -109,8 +148,9 @@ public:
   }
   std::shared_future<Extraction> submit(const sensor_msgs::ImageConstPtr& image)
   {
+    const bool convert = convert_;
     auto job = std::make_shared<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>(
-        [image](visual_map::FeatureExtractor& ex) { return extract(ex, image); });
+        [image, convert](visual_map::FeatureExtractor& ex) { return extract(ex, image, convert); });
     std::shared_future<Extraction> f = job->get_future().share();
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -121,9 +161,10 @@ public:
   }
 
 private:
-  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg)
+  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg, bool convert)
   {
     Extraction out;
+    CpuScope cpu(&out.cpu_s);
     cv_bridge::CvImageConstPtr image;
     try
     {
@@ -136,7 +177,11 @@ private:
       return out;
     }
     const bool bgr = msg->encoding == sensor_msgs::image_encodings::BGR8;
-    out.status = ex.extract(image->image, &out.features, bgr);
+    visual_map::FrameFeatureSet features;
+    out.status = ex.extract(image->image, &features, bgr);
+    out.keypoints = features.keypoints.size();
+    if (!convert || out.status != visual_map::ExtractStatus::kOk)
+      return out;
     if (bgr)
     {
       cv::cvtColor(image->image, out.rgb, cv::COLOR_BGR2RGB);
@@ -145,9 +190,15 @@ private:
     else if (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
              msg->encoding == sensor_msgs::image_encodings::MONO8)
     {
-      out.rgb = image->image;
+      out.rgb = image->image;  // shares the message's buffer, which the job holds
       out.rgb_ok = true;
     }
+    out.width_px = out.rgb.cols > 0 ? out.rgb.cols : static_cast<int>(msg->width);
+    out.height_px = out.rgb.rows > 0 ? out.rgb.rows : static_cast<int>(msg->height);
+    const ardrone_msgs::FrameFeaturesPtr fmsg =
+        visual_map::ros_conversions::toMsg(features, msg->header, out.width_px, out.height_px);
+    out.frame_ok = localizer::fromMsg(*fmsg, &out.frame, &out.frame_why);
+    out.features_ok = visual_map::ros_conversions::fromMsg(*fmsg, &out.features, &out.layout, &out.features_why);
     return out;
   }
   void run(visual_map::FeatureExtractor& ex)
@@ -166,11 +217,99 @@ private:
       (*job)(ex);
     }
   }
+  bool convert_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<std::shared_ptr<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>> jobs_;
   bool stop_ = false;
   std::vector<std::thread> workers_;
+};
+
+// A single thread running posted work strictly in the order it was posted (the texture and elevation maps,
+// writing the estimates bag): off the estimator's critical path, and as deterministic as running it inline.
+// At most `capacity` items wait; post() blocks beyond that. The first exception is rethrown by finish().
+class OrderedSink
+{
+public:
+  explicit OrderedSink(std::size_t capacity) : capacity_(capacity), thread_([this] { run(); }) {}
+  ~OrderedSink()
+  {
+    try
+    {
+      finish();
+    }
+    catch (...)
+    {
+    }
+  }
+  OrderedSink(const OrderedSink&) = delete;
+  OrderedSink& operator=(const OrderedSink&) = delete;
+  void post(std::function<void()> work)
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    not_full_.wait(lock, [this] { return queue_.size() < capacity_; });
+    queue_.push_back(std::move(work));
+    not_empty_.notify_one();
+  }
+  // Runs what is queued, stops the thread, rethrows the first failure.
+  void finish()
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    not_empty_.notify_all();
+    if (thread_.joinable())
+      thread_.join();
+    if (error_)
+    {
+      std::exception_ptr e = error_;
+      error_ = nullptr;
+      std::rethrow_exception(e);
+    }
+  }
+  double cpuS() const
+  {
+    return cpu_s_;  // read after finish()
+  }
+
+private:
+  void run()
+  {
+    for (;;)
+    {
+      std::function<void()> work;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        not_empty_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+        if (queue_.empty())
+          break;
+        work = std::move(queue_.front());
+        queue_.pop_front();
+        not_full_.notify_one();
+      }
+      if (error_)
+        continue;  // drain without running: the run fails anyway
+      try
+      {
+        work();
+      }
+      catch (...)
+      {
+        error_ = std::current_exception();
+      }
+    }
+    cpu_s_ = threadCpuS();
+  }
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable not_empty_;
+  std::condition_variable not_full_;
+  std::deque<std::function<void()>> queue_;
+  bool stop_ = false;
+  std::exception_ptr error_;
+  double cpu_s_ = 0.0;
+  std::thread thread_;
 };
 
 // A message read from the bag, waiting in the reorder buffer.
@@ -508,7 +647,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   // State of the processing (as the nodes hold it).
   Eigen::Matrix3d gyro_cov =
       Eigen::Matrix3d::Identity() * ekf_cfg.ekf.gyro_noise_radps * ekf_cfg.ekf.gyro_noise_radps * 200.0;
-  std::unique_ptr<visual_map::PinholeCamera> camera;
+  std::shared_ptr<const visual_map::PinholeCamera> camera;
   bool have_intrinsics = false;
   visual_map::CameraIntrinsics intrinsics;
   double last_published_s = -1.0;
@@ -517,12 +656,36 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   int status_total = 0;
   const bool tty = o.progress && isatty(STDERR_FILENO);
   auto last_progress = std::chrono::steady_clock::now();
-
-  auto write = [&](const std::string& topic, double stamp_s, const auto& msg)
+  // The sink thread's counters (merged into the summary once it is finished) and the estimator's CPU time
+  // per stage.
+  std::uint64_t sink_texture_frames = 0;
+  std::uint64_t sink_sonar_used = 0;
+  std::map<std::string, std::uint64_t> sink_skipped;
+  std::map<std::string, double> cpu;
+  double* cpu_read = &cpu["read"];
+  double* cpu_ekf = &cpu["ekf"];
+  double* cpu_localizer = &cpu["localizer"];
+  double* cpu_features = &cpu["feature_map"];
+  double* cpu_post = &cpu["post"];
+  OrderedSink sink(1024);
+  auto stopSink = [&sink]()
   {
+    try
+    {
+      sink.finish();
+    }
+    catch (const std::exception&)
+    {
+    }
+  };
+
+  // The estimates bag is written by the sink, in the order of the calls.
+  auto write = [&](const std::string& topic, double stamp_s, auto msg)
+  {
+    CpuScope c(cpu_post);
     ros::Time t;
     t.fromSec(std::max(stamp_s, 1e-6));
-    out.write(topic, t, msg);
+    sink.post([&out, topic, t, m = std::move(msg)] { out.write(topic, t, m); });
   };
   auto publishOdometry = [&]()
   {
@@ -543,8 +706,12 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         next_publish_s = t + 1.0 / ekf_cfg.node.publish_rate_hz;
     }
     last_published_s = t;
-    write("/ardrone_ekf/odometry", t,
-          ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov));
+    nav_msgs::Odometry odom;
+    {
+      CpuScope c(cpu_ekf);
+      odom = ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov);
+    }
+    write("/ardrone_ekf/odometry", t, std::move(odom));
     ++sum.odometry;
   };
   auto poseAt = [&](double stamp_s, const Eigen::Isometry3d& T_base_sensor, Eigen::Isometry3d* T,
@@ -559,80 +726,85 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
 
   auto processFrame = [&](Pending& p)
   {
-    const Extraction x = p.extraction.get();
+    const Extraction& x = p.extraction.get();
+    cpu["extraction"] += x.cpu_s;
     ++sum.frames;
     if (x.status != visual_map::ExtractStatus::kOk)
     {
       ++sum.frames_refused;
       return;
     }
-    sum.keypoints += x.features.keypoints.size();
+    sum.keypoints += x.keypoints;
     if (o.extract_only)
       return;
-    const sensor_msgs::Image& img = *p.image;
-    const ardrone_msgs::FrameFeaturesPtr fmsg = visual_map::ros_conversions::toMsg(
-        x.features, img.header, x.rgb.cols > 0 ? x.rgb.cols : img.width, x.rgb.rows > 0 ? x.rgb.rows : img.height);
+    const sensor_msgs::ImageConstPtr image = p.image;
+    const sensor_msgs::Image& img = *image;
     const double stamp = img.header.stamp.toSec();
     Eigen::Isometry3d T_map_camera;
     ardrone_ekf::FilterState state;
-    const bool have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
+    bool have_pose = false;
+    {
+      CpuScope c(cpu_ekf);
+      have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
+    }
 
     // The localizer, against the cells mapped from the earlier frames.
     ++sum.localizer_frames;
     localizer::LocalizationOutcome lo;
-    localizer::Frame frame;
-    std::string why;
     localizer::PoseEstimate estimate;
-    if (!localizer::fromMsg(*fmsg, &frame, &why))
     {
-      lo.status = localizer::Status::kBadFrame;
-      lo.message = why;
-    }
-    else if (have_intrinsics && (static_cast<int>(fmsg->image_width) != intrinsics.width_px ||
-                                 static_cast<int>(fmsg->image_height) != intrinsics.height_px))
-    {
-      lo.status = localizer::Status::kBadFrame;
-      lo.message = "frame size differs from camera_info";
-    }
-    else if (!have_intrinsics)
-      lo = loc->process(frame, estimate, loc_map);
-    else if (!have_pose)
-    {
-      lo.status = localizer::Status::kBadPose;
-      lo.message = "no EKF pose at the frame's stamp";
-    }
-    else
-    {
-      estimate.p_map_base_m = state.position();
-      const Eigen::Quaterniond q = state.orientation();
-      double roll = 0.0, pitch = 0.0, yaw = 0.0;
-      tf2::Matrix3x3(tf2::Quaternion(q.x(), q.y(), q.z(), q.w())).getRPY(roll, pitch, yaw);
-      estimate.roll_rad = roll;
-      estimate.pitch_rad = pitch;
-      estimate.yaw_rad = yaw;
-      bool ok = false;
-      const Eigen::Matrix3d cov = covarianceOf(state, gyro_cov, &ok);
-      if (ok)
-        estimate.covariance = cov;
+      CpuScope c(cpu_localizer);
+      if (!x.frame_ok)
+      {
+        lo.status = localizer::Status::kBadFrame;
+        lo.message = x.frame_why;
+      }
+      else if (have_intrinsics && (x.width_px != intrinsics.width_px || x.height_px != intrinsics.height_px))
+      {
+        lo.status = localizer::Status::kBadFrame;
+        lo.message = "frame size differs from camera_info";
+      }
+      else if (!have_intrinsics)
+        lo = loc->process(x.frame, estimate, loc_map);
+      else if (!have_pose)
+      {
+        lo.status = localizer::Status::kBadPose;
+        lo.message = "no EKF pose at the frame's stamp";
+      }
       else
       {
-        const double sxy = loc_cfg.node.default_sigma_xy_m, syaw = loc_cfg.node.default_sigma_yaw_rad;
-        estimate.covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
-      }
-      lo = loc->process(frame, estimate, loc_map);
-      if (lo.fix())
-      {
-        ++sum.fixes;
-        const geometry_msgs::PoseWithCovarianceStamped pose =
-            localizer::toPoseMsg(lo, estimate, img.header.stamp, loc_cfg.node.map_frame);
-        write("/localizer/pose", stamp, pose);
-        if (o.localization && pose.header.frame_id == ekf_cfg.node.map_frame)
+        estimate.p_map_base_m = state.position();
+        const Eigen::Quaterniond q = state.orientation();
+        double roll = 0.0, pitch = 0.0, yaw = 0.0;
+        tf2::Matrix3x3(tf2::Quaternion(q.x(), q.y(), q.z(), q.w())).getRPY(roll, pitch, yaw);
+        estimate.roll_rad = roll;
+        estimate.pitch_rad = pitch;
+        estimate.yaw_rad = yaw;
+        bool ok = false;
+        const Eigen::Matrix3d cov = covarianceOf(state, gyro_cov, &ok);
+        if (ok)
+          estimate.covariance = cov;
+        else
         {
-          const ardrone_ekf::ProcessResult r = ekf->process(ardrone_ekf::fromMsg(pose));
-          if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
-            ++sum.fixes_fused;
+          const double sxy = loc_cfg.node.default_sigma_xy_m, syaw = loc_cfg.node.default_sigma_yaw_rad;
+          estimate.covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
         }
+        lo = loc->process(x.frame, estimate, loc_map);
       }
+    }
+    if (lo.fix() && have_intrinsics && have_pose)
+    {
+      ++sum.fixes;
+      geometry_msgs::PoseWithCovarianceStamped pose =
+          localizer::toPoseMsg(lo, estimate, img.header.stamp, loc_cfg.node.map_frame);
+      if (o.localization && pose.header.frame_id == ekf_cfg.node.map_frame)
+      {
+        CpuScope c(cpu_ekf);
+        const ardrone_ekf::ProcessResult r = ekf->process(ardrone_ekf::fromMsg(pose));
+        if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
+          ++sum.fixes_fused;
+      }
+      write("/localizer/pose", stamp, std::move(pose));
     }
     write("/localizer/result", stamp,
           localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
@@ -652,16 +824,21 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       skip("bad_encoding");
     else
     {
-      const visual_map::FrameSkip s = texture.insert(x.rgb, *camera, T_map_camera);
-      if (s != visual_map::FrameSkip::kNone)
-        skip(std::string("texture_") + visual_map::toString(s));
-      else
-        ++sum.texture_frames;
+      // The texture map on the sink thread; the frame's message stays alive with it (rgb may share its buffer).
+      std::shared_ptr<const visual_map::PinholeCamera> cam = camera;
+      sink.post(
+          [&texture, &sink_skipped, &sink_texture_frames, image, rgb = x.rgb, cam, T_map_camera]
+          {
+            const visual_map::FrameSkip s = texture.insert(rgb, *cam, T_map_camera);
+            if (s != visual_map::FrameSkip::kNone)
+              ++sink_skipped[std::string("texture_") + visual_map::toString(s)];
+            else
+              ++sink_texture_frames;
+          });
     }
-    visual_map::FrameFeatureSet ff;
-    visual_map::DescriptorLayout layout;
-    if (!visual_map::ros_conversions::fromMsg(*fmsg, &ff, &layout, &why))
+    if (!x.features_ok)
       return skip("bad_message");
+    CpuScope c(cpu_features);
     const Eigen::Vector3d axis = T_map_camera.linear().col(2);
     const double tilt = std::acos(std::clamp(-axis.z() / axis.norm(), -1.0, 1.0));
     const double altitude = T_map_camera.translation().z() - map_params.texture.floor_z_m;
@@ -672,8 +849,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     std::vector<std::size_t> changed;
     try
     {
-      changed =
-          features.update(visual_map::castToFloor(*camera, T_map_camera, ff, map_params.features.floor_z_m), layout);
+      changed = features.update(
+          visual_map::castToFloor(*camera, T_map_camera, x.features, map_params.features.floor_z_m), x.layout);
     }
     catch (const std::invalid_argument&)
     {
@@ -685,6 +862,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       std_msgs::Header h;
       h.stamp = img.header.stamp;
       h.frame_id = map_params.map_frame;
+      std::string why;
       if (!localizer::mergeCells(*visual_map::ros_conversions::toMsg(features, &changed, h), &loc_map, &why))
         skip("cells_refused_by_localizer");
     }
@@ -700,6 +878,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     {
       ardrone_ekf::ImuMeasurement imu;
       ardrone_ekf::AccelMeasurement accel;
+      CpuScope scope(cpu_ekf);
       ardrone_ekf::fromMsg(*p.imu, &imu, &accel);
       const auto& c = p.imu->angular_velocity_covariance;
       bool known = c[0] != -1.0 && std::any_of(c.begin(), c.end(), [](double v) { return v != 0.0; });
@@ -711,33 +890,44 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     }
     else if (p.velocity)
     {
-      ekf->process(ardrone_ekf::fromMsg(*p.velocity));
+      {
+        CpuScope c(cpu_ekf);
+        ekf->process(ardrone_ekf::fromMsg(*p.velocity));
+      }
       publishOdometry();
     }
     else if (p.sonar)
     {
-      ekf->process(ardrone_ekf::fromMsg(*p.sonar));
-      if (!mapping)
-        return;
       Eigen::Isometry3d T;
-      ardrone_ekf::FilterState s;
-      if (!poseAt(p.stamp_s, T_base_sonar, &T, &s))
       {
-        ++sum.skipped["sonar_no_pose"];
-        return;
+        CpuScope c(cpu_ekf);
+        ekf->process(ardrone_ekf::fromMsg(*p.sonar));
+        if (!mapping)
+          return;
+        ardrone_ekf::FilterState s;
+        if (!poseAt(p.stamp_s, T_base_sonar, &T, &s))
+        {
+          ++sum.skipped["sonar_no_pose"];
+          return;
+        }
       }
-      const visual_map::RangeSkip r =
-          elevation.insertRange(T, p.sonar->range, p.sonar->field_of_view, p.sonar->min_range, p.sonar->max_range);
-      if (r != visual_map::RangeSkip::kNone)
-        ++sum.skipped[std::string("sonar_") + visual_map::toString(r)];
-      else
-        ++sum.sonar_used;
+      // The elevation map on the sink thread.
+      sink.post(
+          [&elevation, &sink_skipped, &sink_sonar_used, T, sonar = p.sonar]
+          {
+            const visual_map::RangeSkip r =
+                elevation.insertRange(T, sonar->range, sonar->field_of_view, sonar->min_range, sonar->max_range);
+            if (r != visual_map::RangeSkip::kNone)
+              ++sink_skipped[std::string("sonar_") + visual_map::toString(r)];
+            else
+              ++sink_sonar_used;
+          });
     }
     else if (p.info)
     {
       try
       {
-        camera = std::make_unique<visual_map::PinholeCamera>(visual_map::ros_conversions::cameraFromMsg(*p.info));
+        camera = std::make_shared<const visual_map::PinholeCamera>(visual_map::ros_conversions::cameraFromMsg(*p.info));
       }
       catch (const std::invalid_argument&)
       {
@@ -758,11 +948,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     else if (p.truth)
     {
       sum.has_truth = true;
-      write(kTruth, p.stamp_s, *p.truth);
+      write(kTruth, p.stamp_s, p.truth);
     }
     else if (p.status)
     {
-      write(kStatus, p.stamp_s, *p.status);
+      write(kStatus, p.stamp_s, p.status);
       // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
       const std::string& s = p.status->data;
       const std::size_t at = s.find("target ");
@@ -776,7 +966,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
           mapping = false;
           sum.mapping_off_at_s = p.stamp_s;
           log << "offline_process: mapping off after " << o.mapping_rounds << " round(s) (target " << k << "/" << m
-              << "): " << features.size() << " cells, " << texture.tileCount() << " tiles\n";
+              << "): " << features.size() << " cells\n";
         }
       }
     }
@@ -793,7 +983,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     topics.insert(topics.end(), {kImu, kVelocity, kSonar, kTruth, kStatus});
   try
   {
-    ExtractorPool pool(threads, ex_params.extractor, mask);
+    ExtractorPool pool(threads, ex_params.extractor, mask, !o.extract_only);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
     auto it = view.begin();
     // Read-ahead (extraction submitted as frames are read), decoupled from the reorder rule below so that
@@ -801,6 +991,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     std::deque<std::shared_ptr<Pending>> ahead;
     auto fill = [&]()
     {
+      CpuScope c(cpu_read);
       while (it != view.end() && (ahead.empty() || images_pending < lookahead))
       {
         const rosbag::MessageInstance& m = *it;
@@ -908,11 +1099,13 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   }
   catch (const OfflineError&)
   {
+    stopSink();
     cleanup_bag();
     throw;
   }
   catch (const std::exception& e)
   {
+    stopSink();
     cleanup_bag();
     if (tty)
       std::fprintf(stderr, "\n");
@@ -923,6 +1116,21 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   if (tty)
     std::fprintf(stderr, "\n");
   (void)status_total;
+  try
+  {
+    sink.finish();
+  }
+  catch (const std::exception& e)
+  {
+    cleanup_bag();
+    throw OfflineError(kExitOutput, std::string("writing the estimates: ") + e.what());
+  }
+  sum.texture_frames = sink_texture_frames;
+  sum.sonar_used = sink_sonar_used;
+  for (const auto& kv : sink_skipped)
+    sum.skipped[kv.first] += kv.second;
+  cpu["sink"] = sink.cpuS();
+  sum.cpu_s = cpu;
   sum.cells = features.size();
   sum.tiles = texture.tileCount();
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -143,6 +143,10 @@ int main(int argc, char** argv)
           (unsigned long)s.fixes_fused, (unsigned long)s.cells, (unsigned long)s.tiles,  // NOLINT
           (unsigned long)late);                                                          // NOLINT
     std::printf("\n");
+    std::printf("offline_process: CPU s by stage:");
+    for (const auto& kv : s.cpu_s)
+      std::printf(" %s %.2f", kv.first.c_str(), kv.second);
+    std::printf("\n");
     return 0;
   }
   catch (const ardrone_tools::OfflineError& e)
