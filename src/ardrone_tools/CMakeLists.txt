@@ -47,7 +47,7 @@ target_compile_definitions(motion_validation PRIVATE
 
 catkin_install_python(PROGRAMS scripts/localization_experiment scripts/map_accuracy scripts/round_errors
   scripts/run_supervisor scripts/validate_motion_model scripts/bag_player scripts/autonomy_bridge
-  scripts/convert_autonomy_bag scripts/run_metrics scripts/bench_autonomy_bridge
+  scripts/convert_autonomy_bag scripts/run_metrics scripts/bench_autonomy_bridge scripts/bench_offline
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 # Dead reckoning of a flight with the EKF core on the simulator core, per-round consistency table.

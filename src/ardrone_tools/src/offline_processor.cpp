@@ -483,7 +483,10 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       localizer::declareParams(s, loc_cfg.node);
       for (const std::string& k : s.readFile(cfg + "/localizer.yaml"))
         log << "offline_process: localizer.yaml: unknown key '" << k << "' ignored\n";
-      localizer::parseMode(mode, &loc_cfg.core.mode);
+      if (!o.localizer_mode.empty())
+        mode = o.localizer_mode;
+      if (!localizer::parseMode(mode, &loc_cfg.core.mode))
+        throw OfflineError(kExitUsage, "localizer mode '" + mode + "' is neither paper nor refined");
       loc_cfg.core.validate();
       loc_cfg.node.validate();
     }

@@ -33,6 +33,7 @@ struct OfflineOptions
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
   std::string metrics_command;  // runs the per-round metrics on a bag ("" = rosrun localizer round_errors)
+  std::string localizer_mode;   // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
 };
 
 // A run that cannot produce an output: what() is the message, code() the process exit code.

@@ -13,7 +13,7 @@ const char kUsage[] =
     "usage: offline_process --bag FILE --out DIR [--config-dir DIR] [--map DIR] [--mapping on|off]\n"
     "                       [--localization on|off] [--output-bag FILE] [--rounds N] [--mapping-rounds N]\n"
     "                       [--initial-pose X,Y,Z,YAW] [--threads N] [--reorder-window S] [--extract-only]\n           "
-    "            [--no-progress]\n"
+    "            [--no-progress] [--localizer-mode paper|refined]\n"
     "Writes DIR/map/ (the live mapper's map directory), DIR/offline_summary.json and, when the bag has\n"
     "/ground_truth/odometry, DIR/metrics.json (localizer's round_errors, label 'offline').\n"
     "Exit codes: 0 ok, 1 usage or configuration, 2 no bag, 3 corrupt or truncated bag, 4 no usable\n"
@@ -112,6 +112,8 @@ int main(int argc, char** argv)
       o.extract_only = true;
     else if (a == "--no-progress")
       o.progress = false;
+    else if (a == "--localizer-mode")
+      o.localizer_mode = value();
     else if (a == "--metrics-command")
       o.metrics_command = value();
     else if (a == "-h" || a == "--help")

@@ -2,7 +2,10 @@
 one run maps and saves RESULTS/map; then
   (c) map reuse: a second run with map:=that directory (mapping off) localizes from take-off;
   (b) kidnapped: the same with the EKF started 3 m and 0.5 rad off: the localizer, lost from the
-      start, relocalizes over the whole map and the EKF re-anchors through its pose recovery.
+      start, relocalizes over the whole map and the EKF re-anchors through its pose recovery;
+  (d) offline: the map-reuse run's bag (recorded with its images) through offline_process on the same
+      map localizes the frames and reaches the live run's error (the offline processor computes the
+      experiments' numbers, so it must not localize worse than the live stack).
 Each run is its own roslaunch on a free port (about 40 s wall each, 2 min for the module)."""
 import math
 import os
@@ -24,6 +27,11 @@ MIN_LOCALIZED = 0.5          # map reuse: share of frames with a fix
 FIRST_FIX_WITHIN_FRAMES = 30  # map reuse: first fix among the first frames with features
 RELOCALIZED_WITHIN_FRAMES = 150  # kidnapped: first whole-map fix (10 s of a 15 fps camera)
 KIDNAPPED_MAX_RMS_XY_M = 0.15    # kidnapped: after the EKF re-anchored (error first below 0.3 m) + 2 s
+# Offline against live on the same flight and map. The live localizer drops frames on a loaded machine
+# (each dropped frame is one it did not try), offline processes every frame: its fraction must reach the
+# live one's minus 0.1, and its RMS error the live one's plus 3 cm. Measured: see the package README.
+OFFLINE_FRACTION_MARGIN = 0.10
+OFFLINE_RMS_MARGIN_M = 0.03
 
 
 def free_port():
@@ -32,12 +40,12 @@ def free_port():
         return s.getsockname()[1]
 
 
-def fly(results, *args):
+def fly(results, *args, images=False):
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     cmd = ["roslaunch", "-p", str(port), os.path.join(SUITE, "launch", "sim.launch"), "world:=gym",
-           "flight_file:=" + FLIGHT, "rounds:=1", "speed:=1.0", "images:=false", "results:=" + str(results),
-           "timeout_s:=150"] + list(args)
+           "flight_file:=" + FLIGHT, "rounds:=1", "speed:=1.0", "images:=%s" % str(images).lower(),
+           "results:=" + str(results), "timeout_s:=150"] + list(args)
     proc = subprocess.run(cmd, env=env, timeout=200, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert proc.returncode == 0, proc.stdout[-4000:]
     pipeline = run_analysis.pipeline_of(str(results))
@@ -54,8 +62,15 @@ def saved_map(tmp_path_factory):
     return str(path)
 
 
-def test_a_saved_map_localizes_a_second_run_from_take_off(saved_map, tmp_path):
-    run = fly(tmp_path, "map:=" + saved_map)
+@pytest.fixture(scope="module")
+def reuse_run(saved_map, tmp_path_factory):
+    """The map-reuse flight, its images recorded for the offline processor."""
+    results = tmp_path_factory.mktemp("reuse")
+    return str(results), fly(results, "map:=" + saved_map, images=True)
+
+
+def test_a_saved_map_localizes_a_second_run_from_take_off(reuse_run):
+    run = reuse_run[1]
     figures = run_analysis.round_figures(run, 1)[0]
     sys.stderr.write("map reuse: %s\n" % figures)
     assert run.results, "no localizer result"
@@ -80,3 +95,21 @@ def test_kidnapped_over_a_saved_map_relocalizes_then_stays_within_bound(saved_ma
     rms = math.sqrt(sum(v * v for v in after) / len(after))
     sys.stderr.write("kidnapped: re-anchored %.1f s after start, then RMS %.4f m\n" % (anchored - errors[0][0], rms))
     assert rms < KIDNAPPED_MAX_RMS_XY_M, rms
+
+
+def test_offline_processor_localizes_the_map_reuse_flight_like_the_live_run(saved_map, reuse_run, tmp_path):
+    results, live_run = reuse_run
+    live = run_analysis.round_figures(live_run, 1)[0]
+    estimates = str(tmp_path / "estimates.bag")
+    cmd = ["rosrun", "ardrone_tools", "offline_process", "--bag", os.path.join(results, "run.bag"),
+           "--out", str(tmp_path), "--map", saved_map, "--mapping", "off", "--rounds", "1",
+           "--output-bag", estimates, "--no-progress"]
+    proc = subprocess.run(cmd, timeout=600, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert proc.returncode == 0, proc.stdout[-4000:]
+    offline = run_analysis.round_figures(run_analysis.read_run(estimates), 1)[0]
+    sys.stderr.write("map reuse: live %s\noffline %s\n" % (live, offline))
+    assert offline["frames"] > 100, offline  # every frame of the bag went through the localizer
+    assert offline["localized_fraction"] > MIN_LOCALIZED, offline
+    assert offline["localized_fraction"] >= live["localized_fraction"] - OFFLINE_FRACTION_MARGIN, (live, offline)
+    assert offline["rms_xy_m"] < MAX_RMS_XY_M, offline
+    assert offline["rms_xy_m"] <= live["rms_xy_m"] + OFFLINE_RMS_MARGIN_M, (live, offline)
