@@ -33,6 +33,7 @@ struct OfflineOptions
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
   std::string metrics_command;  // runs the per-round metrics on a bag ("" = rosrun localizer round_errors)
+  std::string localizer_mode;   // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
 };
 
 // A run that cannot produce an output: what() is the message, code() the process exit code.
@@ -79,6 +80,10 @@ struct OfflineSummary
   double first_stamp_s = 0.0;
   double last_stamp_s = 0.0;
   double wall_s = 0.0;  // not written to the summary file (it would break bit-identity)
+  // CPU time (s) per stage, not written either: the estimator thread's "read" (bag reading, decoding),
+  // "ekf", "localizer", "feature_map", "post" (handing messages to the sink), the sink thread's "sink"
+  // (texture and elevation maps, writing the estimates bag) and the workers' "extraction".
+  std::map<std::string, double> cpu_s;
   bool has_truth = false;
   std::string json() const;  // deterministic: no wall-clock figures
 };
