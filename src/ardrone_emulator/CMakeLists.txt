@@ -41,6 +41,7 @@ add_library(${PROJECT_NAME}_core
   src/drone_config.cpp
   src/emulator.cpp
   src/emulator_params.cpp
+  src/fault_injection.cpp
   src/firmware.cpp
   src/navdata_composer.cpp
   src/sockets.cpp

@@ -56,6 +56,16 @@ void Emulator::setStreamCallback(std::function<void(const ardrone_sim::CameraFra
   stream_callback_ = std::move(callback);
 }
 
+void Emulator::setNavdataFilter(std::function<bool(std::vector<uint8_t>&)> filter)
+{
+  navdata_filter_ = std::move(filter);
+}
+
+void Emulator::setAtTap(std::function<void(const uint8_t*, size_t, double)> tap)
+{
+  at_tap_ = std::move(tap);
+}
+
 void Emulator::setLinkUp(bool up)
 {
   link_up_ = up;
@@ -112,6 +122,10 @@ void Emulator::readUdp(double now_s)
   {
     if (link_up_)
     {
+      if (at_tap_)
+      {
+        at_tap_(buffer, size, now_s);
+      }
       std::lock_guard<std::mutex> lock(mutex_);
       firmware_->onAtDatagram(buffer, size, from, now_s);
     }
@@ -179,7 +193,7 @@ void Emulator::droneLoop()
     }
     due_s += step_s;
 
-    if (link_up_ && client && !out.navdata.empty() &&
+    if (link_up_ && client && !out.navdata.empty() && (!navdata_filter_ || navdata_filter_(out.navdata)) &&
         !navdata_socket_.sendTo(*client, out.navdata.data(), out.navdata.size()))
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -110,6 +110,17 @@ public:
   void setStreamCallback(
       std::function<void(const ardrone_sim::CameraFrame& frame, const cv::Mat& stream_rgb)> callback);
 
+  // Fault injection (fault_injection.h): called on the drone thread with every navdata datagram
+  // before it is sent; it may rewrite it, or return false to drop it. Set before start().
+  void setNavdataFilter(std::function<bool(std::vector<uint8_t>& datagram)> filter);
+  // Called on the drone thread with every AT datagram received while the link is up (tests watch
+  // the commands on the wire with it). Set before start().
+  void setAtTap(std::function<void(const uint8_t* data, size_t size, double now_s)> tap);
+  const EmulatorParams& params() const
+  {
+    return params_;
+  }
+
   // Bound ports (the actual ones when the parameters asked for 0).
   uint16_t navdataPort() const
   {
@@ -172,6 +183,8 @@ private:
   std::chrono::steady_clock::time_point start_time_;
   std::function<void(const ardrone_sim::DroneState&)> step_callback_;
   std::function<void(const ardrone_sim::CameraFrame&, const cv::Mat&)> stream_callback_;
+  std::function<bool(std::vector<uint8_t>&)> navdata_filter_;
+  std::function<void(const uint8_t*, size_t, double)> at_tap_;
 
   uint64_t steps_ = 0;
   uint64_t pacing_resets_ = 0;
