@@ -28,23 +28,37 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ardrone_video_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
   DEPENDS EIGEN3 YAML_CPP
 )
 
 # ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
 # that none of its files includes a ROS or message header.
+# The connection (DroneClient) and the AR.Drone 1.0 video (the UVLC codec and the UDP 5555 link)
+# are part of it.
 set(ARDRONE_DRIVER_CORE_SOURCES
+  src/ardrone1_camera.cpp
   src/config_handshake.cpp
   src/driver_params.cpp
+  src/drone_client.cpp
+  src/drone_client_loops.cpp
+  src/drone_client_video.cpp
   src/drone_link.cpp
+  src/uvlc_codec.cpp
+  src/uvlc_video_link.cpp
+  src/uvlc_video_server.cpp
   src/video_decoder.cpp
 )
 set(ARDRONE_DRIVER_CORE_HEADERS
+  include/${PROJECT_NAME}/ardrone1_camera.h
   include/${PROJECT_NAME}/config_handshake.h
   include/${PROJECT_NAME}/driver_params.h
+  include/${PROJECT_NAME}/drone_client.h
   include/${PROJECT_NAME}/drone_link.h
+  include/${PROJECT_NAME}/uvlc_codec.h
+  include/${PROJECT_NAME}/uvlc_video_link.h
+  include/${PROJECT_NAME}/uvlc_video_server.h
   include/${PROJECT_NAME}/video_decoder.h
 )
 foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
@@ -72,12 +86,13 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 # Thin ROS layer: conversions, parameter reader, the wrapper class.
 add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
+  src/ros/driver_diagnostics.cpp
   src/ros/driver_ros.cpp
   src/ros/param_reader.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ardrone_video_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
@@ -141,7 +156,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
-  target_link_libraries(driver_rostest ardrone_video_core ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(driver_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
@@ -152,7 +167,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(ardrone_emulator REQUIRED)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
   set(ARDRONE_DRIVER_EMULATOR_DEFINITIONS ARDRONE_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
-  foreach(unit emulator video_stream)
+  foreach(unit drone_client emulator video_stream)
     catkin_add_gtest(driver_${unit}_test test/emulator/${unit}_test.cpp)
     target_link_libraries(driver_${unit}_test ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
     target_include_directories(driver_${unit}_test SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
@@ -170,49 +185,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
   install(TARGETS bench_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   if(TARGET ardrone_sim_worlds)
-    foreach(t driver_emulator_test driver_video_stream_test bench_emulator)
+    foreach(t driver_drone_client_test driver_emulator_test driver_video_stream_test bench_emulator)
       add_dependencies(${t} ardrone_sim_worlds)  # the generated floor textures
     endforeach()
   endif()
 endif()
 
-# AR.Drone 1.0 video: the UVLC codec (decoder and encoder) and the UDP 5555 video link. ROS-free,
-# on top of the protocol core (PaVE headers, sockets), with the same no-ROS-include check.
-set(ARDRONE_VIDEO_CORE_SOURCES
-  src/ardrone1_camera.cpp
-  src/uvlc_codec.cpp
-  src/uvlc_video_link.cpp
-  src/uvlc_video_server.cpp
-)
-set(ARDRONE_VIDEO_CORE_FILES
-  ${ARDRONE_VIDEO_CORE_SOURCES}
-  include/${PROJECT_NAME}/ardrone1_camera.h
-  include/${PROJECT_NAME}/uvlc_codec.h
-  include/${PROJECT_NAME}/uvlc_video_link.h
-  include/${PROJECT_NAME}/uvlc_video_server.h
-)
-foreach(f ${ARDRONE_VIDEO_CORE_FILES})
-  file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
-  if(ros_includes)
-    message(FATAL_ERROR "${f} is part of the ROS-free video core but includes: ${ros_includes}")
-  endif()
-endforeach()
-add_library(ardrone_video_core ${ARDRONE_VIDEO_CORE_SOURCES})
-target_include_directories(ardrone_video_core PUBLIC include)
-# Its headers include the protocol's (PaVE, sockets): users add ARDRONE_DRIVER_CORE_INCLUDES, as
-# for the driver core.
-target_include_directories(ardrone_video_core SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-target_link_libraries(ardrone_video_core PUBLIC ${PROJECT_NAME}_core)
-target_compile_options(ardrone_video_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-install(TARGETS ardrone_video_core
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
-)
-
 # Benchmark (scripts/bench runs it as bench_uvlc --out DIR).
 add_executable(bench_uvlc bench/bench_uvlc.cpp)
-target_link_libraries(bench_uvlc ardrone_video_core)
+target_link_libraries(bench_uvlc ${PROJECT_NAME}_core)
 target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 target_include_directories(bench_uvlc SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
@@ -220,7 +201,7 @@ install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
-  target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_codec_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_codec_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
@@ -228,19 +209,19 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
-  target_link_libraries(driver_uvlc_fuzz_corpus_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   catkin_add_gtest(driver_ardrone1_camera_test test/unit/ardrone1_camera_test.cpp)
-  target_link_libraries(driver_ardrone1_camera_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_ardrone1_camera_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_ardrone1_camera_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_ardrone1_camera_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 
   # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
   catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
-  target_link_libraries(driver_uvlc_video_link_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_video_link_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_video_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 endif()
