@@ -155,13 +155,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
-  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
-  target_link_libraries(driver_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
-  target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-  add_dependencies(driver_rostest ${PROJECT_NAME}_node)
-  add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
+  # AR.Drone 1.0: the node against a loopback peer (until the emulator speaks 1.0).
+  add_rostest_gtest(driver_model1_rostest test/ros/driver_model1.test test/ros/driver_model1_rostest.cpp)
+  target_link_libraries(driver_model1_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(driver_model1_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_options(driver_model1_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  add_dependencies(driver_model1_rostest ${PROJECT_NAME}_node)
 
   # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
   find_package(ardrone_emulator REQUIRED)
@@ -176,6 +175,14 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/emulator/emulator_flight.test DEPENDENCIES ${PROJECT_NAME}_node)
 
+  # The node against the emulator in the test process, with its fault injection.
+  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
+  target_link_libraries(driver_rostest ${ardrone_emulator_LIBRARIES} ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(driver_rostest SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+  target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(driver_rostest PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  add_dependencies(driver_rostest ${PROJECT_NAME}_node)
+
   # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
   # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).
   add_executable(bench_emulator bench/bench_emulator.cpp)
@@ -185,7 +192,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
   install(TARGETS bench_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   if(TARGET ardrone_sim_worlds)
-    foreach(t driver_drone_client_test driver_emulator_test driver_video_stream_test bench_emulator)
+    foreach(t driver_drone_client_test driver_emulator_test driver_rostest driver_video_stream_test bench_emulator)
       add_dependencies(${t} ardrone_sim_worlds)  # the generated floor textures
     endforeach()
   endif()
