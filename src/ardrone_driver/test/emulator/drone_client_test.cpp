@@ -161,7 +161,7 @@ TEST_F(DroneClientTest, ConnectsConfiguresAndDeliversNavdataAndBottomImages)
   EXPECT_EQ(s.active_channel, 1);
   EXPECT_TRUE(s.have_battery);
   EXPECT_GT(s.battery_percent, 0.0f);
-  EXPECT_TRUE(received_.noticed("connected to 'ardrone_emulator'"));
+  EXPECT_TRUE(waitFor([this] { return received_.noticed("connected to 'ardrone_emulator'"); }, 5.0));
   // Full navdata (200 Hz mode): every packet in order, stamped by the injected clock.
   ASSERT_TRUE(waitFor([this] { return received_.navdataCount() >= 200; }, 10.0));
   {
@@ -233,7 +233,8 @@ TEST_F(DroneClientTest, OutageIsLostThenReconnectedWithVideo)
   const uint64_t connects = client_->status().video.connects;
   emulator_->setLinkUp(false);
   ASSERT_TRUE(waitFor([this] { return client_->status().state == LinkState::kLost; }, 10.0));
-  EXPECT_TRUE(received_.noticed("lost"));
+  // The notice follows on the next AT tick.
+  EXPECT_TRUE(waitFor([this] { return received_.noticed("lost"); }, 5.0));
   // While lost the video connection is closed, and opened again once navdata is back.
   ASSERT_TRUE(waitFor([this] { return !client_->status().video.connected; }, 10.0));
   emulator_->setLinkUp(true);
@@ -254,7 +255,7 @@ TEST_F(DroneClientTest, RebootedDroneIsConfiguredAgainAndItsDumpReadAgain)
   waitConnected();
   EXPECT_FALSE(emulator_->status().bootstrap);
   ASSERT_TRUE(waitFor([&] { return emulator_->status().config_dumps_sent > dumps; }, 10.0));
-  EXPECT_TRUE(received_.noticed("bootstrap mode again"));
+  EXPECT_TRUE(waitFor([this] { return received_.noticed("bootstrap mode again"); }, 5.0));
 }
 
 TEST_F(DroneClientTest, ForeignDatagramsAreCountedAndNeverDelivered)
