@@ -3,13 +3,13 @@
 // receive returning to the decoded, converted messages being ready (what the node publishes: Navdata,
 // Imu, velocity, Range, MagneticField), over 127.0.0.1. Video: H.264 640x360 decode rate (libavcodec
 // + rgb8 conversion, pave.bin); latency from the TCP receive that completes a PaVE frame to the
-// sensor_msgs/Image being ready. No ROS master is needed. Prints a table, writes DIR/driver.json.
+// sensor_msgs/Image being ready. No ROS master is needed. Prints a table, writes DIR/driver.json (ardrone_common's
+// bench report).
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -24,6 +24,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "ardrone_common/bench_report.h"
 #include "ardrone_driver/drone_link.h"
 #include "ardrone_driver/ros/conversions.h"
 #include "ardrone_driver/video_decoder.h"
@@ -79,12 +80,29 @@ void convertAll(const ardrone_protocol::NavdataPacket& p, const ros::Time& stamp
   asm volatile("" : : "r"(&n), "r"(&imu), "r"(&v), "r"(&r), "r"(&m) : "memory");
 }
 
+// The figures, with the unit their name ends in.
 struct Results
 {
-  std::vector<std::pair<std::string, double>> figures;
+  ardrone_common::BenchReport report{
+      "driver",
+      "ardrone_driver (Release): navdata decode rate of the real 2120-byte full packet, decode + session + message "
+      "conversion rate, UDP-receive-to-messages-ready latency over 127.0.0.1 (500 Hz), H.264 640x360 decode + rgb8 "
+      "rate on pave.bin, TCP-receive-to-Image-ready latency"};
   void add(const std::string& name, double value)
   {
-    figures.emplace_back(name, value);
+    static const std::vector<std::pair<std::string, std::string>> kUnits = {
+        {"_hz", "Hz"}, {"_mb_s", "MB/s"}, {"_fps", "fps"},       {"_us", "us"},
+        {"_ms", "ms"}, {"_percent", "%"}, {"_samples", "count"},
+    };
+    std::string unit;
+    for (const auto& u : kUnits)
+    {
+      if (name.size() > u.first.size() && name.compare(name.size() - u.first.size(), u.first.size(), u.first) == 0)
+      {
+        unit = u.second;
+      }
+    }
+    report.add(name, value, unit);
   }
 };
 
@@ -292,19 +310,13 @@ void benchVideoLatency(const std::vector<ardrone_protocol::PaveFrame>& frames, R
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  std::string data_dir = ARDRONE_DRIVER_TEST_DATA;
-  for (int i = 1; i + 1 < argc; i += 2)
+  ardrone_common::BenchArgs args("ardrone_driver: navdata and video hot paths on the real captures (test/data).");
+  args.option("data", ARDRONE_DRIVER_TEST_DATA, "directory of navdata.bin and pave.bin");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0)
-    {
-      out_dir = argv[i + 1];
-    }
-    else if (std::strcmp(argv[i], "--data") == 0)
-    {
-      data_dir = argv[i + 1];
-    }
+    return 2;
   }
+  const std::string data_dir = args.get("data");
   using ardrone_driver::Results;
   Results r;
   const std::vector<uint8_t> capture = ardrone_driver::readFile(data_dir + "/navdata.bin");
@@ -319,29 +331,5 @@ int main(int argc, char** argv)
   ardrone_driver::benchNavdataLatency(capture, r);
   ardrone_driver::benchVideoDecode(frames, r);
   ardrone_driver::benchVideoLatency(frames, r);
-
-  std::printf("%-45s %14s\n", "bench_driver", "value");
-  for (const auto& f : r.figures)
-  {
-    std::printf("%-45s %14.2f\n", f.first.c_str(), f.second);
-  }
-  const std::string path = out_dir + "/driver.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_driver: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"ardrone_driver (Release): navdata decode rate of the real 2120-byte full packet, "
-          "decode + session + message conversion rate, UDP-receive-to-messages-ready latency over 127.0.0.1 "
-          "(500 Hz), H.264 640x360 decode + rgb8 rate on pave.bin, TCP-receive-to-Image-ready latency\",\n";
-  json << "  \"units\": \"*_hz per second, *_mb_s megabytes per second, *_fps frames per second, *_us "
-          "microseconds, *_ms milliseconds, *_percent percent of one core, *_samples counts\"";
-  for (const auto& f : r.figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("bench_driver: wrote %s\n", path.c_str());
-  return 0;
+  return ardrone_common::finishBench(r.report, args);
 }

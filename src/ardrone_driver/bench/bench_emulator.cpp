@@ -3,14 +3,12 @@
 // this process receives the navdata and the video stream with the driver's own decoders. Reports
 // the navdata rate and its worst gap, the video frame rate decoded, the encoder's time per frame,
 // the delay from the simulator delivering a frame to its decoded picture, the H.264 bitrate, and
-// the drone thread's pacing. Prints a table and writes DIR/emulator.json.
+// the drone thread's pacing. Prints a table and writes DIR/emulator.json (ardrone_common's bench
+// report; --seconds S, default 10).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -19,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "ardrone_common/bench_report.h"
 #include "ardrone_driver/drone_link.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_emulator/emulator.h"
@@ -37,23 +36,21 @@ double secondsSince(Clock::time_point t0)
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  double duration_s = 10.0;
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args("ardrone_emulator over loopback with ardrone_driver's session as the client.");
+  args.option("seconds", "10", "seconds of flight measured");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc)
-    {
-      duration_s = std::atof(argv[++i]);
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--seconds S]\n", argv[0]);
-      return 2;
-    }
+    return 2;
+  }
+  double duration_s = 10.0;
+  try
+  {
+    duration_s = args.getDouble("seconds");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::fprintf(stderr, "bench_emulator: %s\n", e.what());
+    return 2;
   }
   try
   {
@@ -186,42 +183,29 @@ int main(int argc, char** argv)
       return 1;
     }
 
-    const std::vector<std::pair<std::string, double>> figures = {
-        {"navdata_rate_hz", packets / measured_s},
-        {"navdata_max_gap_ms", max_gap_s * 1000.0},
-        {"video_fps", images / measured_s},
-        {"video_bitrate_kbps", video_bytes * 8.0 / 1000.0 / measured_s},
-        {"video_encode_ms_mean", s.video_encode_ms_mean},
-        {"video_encode_ms_max", s.video_encode_ms_max},
-        {"video_encode_to_decoded_ms_mean", images > 0 ? delay_sum_ms / images : 0.0},
-        {"video_encode_to_decoded_ms_max", delay_max_ms},
-        {"drone_thread_max_lateness_ms", s.max_lateness_s * 1000.0},
-        {"drone_thread_pacing_resets", static_cast<double>(s.pacing_resets)},
-        {"config_rejected", static_cast<double>(s.firmware.config_rejected)},
-        {"com_watchdog_events", static_cast<double>(s.firmware.com_watchdog_events)},
-    };
-    std::printf("%-40s %12s\n", "figure", "value");
-    for (const auto& f : figures)
-    {
-      std::printf("%-40s %12.3f\n", f.first.c_str(), f.second);
-    }
-    std::filesystem::create_directories(out_dir);
-    const std::string path = out_dir + "/emulator.json";
-    std::ofstream json(path);
-    json << "{\n  \"description\": \"ardrone_emulator over loopback for " << measured_s
-         << " s of flight after ardrone_driver's DroneLink configured it (full navdata, bottom camera 15 fps, "
-            "all noise on): navdata packets per second received and the longest gap, pictures per second "
-            "decoded by the driver's decoder and their H.264 bitrate, the emulator's time per frame from the "
-            "camera picture to the PaVE frame (upscale, RGB->YUV, libx264), the delay from handing a frame to "
-            "the encoder to its decoded picture here, the drone thread's worst start after its 5 ms deadline and "
-            "its pacing restarts, configuration writes refused and com-watchdog trips\",\n"
-         << "  \"units\": \"Hz, ms, fps, kbit/s, counts\"";
-    for (const auto& f : figures)
-    {
-      json << ",\n  \"" << f.first << "\": " << f.second;
-    }
-    json << "\n}\n";
-    std::printf("wrote %s\n", path.c_str());
+    ardrone_common::BenchReport report(
+        "emulator",
+        "ardrone_emulator over loopback for " + std::to_string(measured_s) +
+            " s of flight after ardrone_driver's DroneLink configured it (full navdata, bottom camera 15 fps, all "
+            "noise "
+            "on): navdata packets per second received and the longest gap, pictures per second decoded by the "
+            "driver's decoder and their H.264 bitrate, the emulator's time per frame from the camera picture to the "
+            "PaVE frame (upscale, RGB->YUV, libx264), the delay from handing a frame to the encoder to its decoded "
+            "picture here, the drone thread's worst start after its 5 ms deadline and its pacing restarts, "
+            "configuration writes refused and com-watchdog trips");
+    report.add("navdata_rate_hz", packets / measured_s, "Hz");
+    report.add("navdata_max_gap_ms", max_gap_s * 1000.0, "ms");
+    report.add("video_fps", images / measured_s, "fps");
+    report.add("video_bitrate_kbps", video_bytes * 8.0 / 1000.0 / measured_s, "kbit/s");
+    report.add("video_encode_ms_mean", s.video_encode_ms_mean, "ms");
+    report.add("video_encode_ms_max", s.video_encode_ms_max, "ms");
+    report.add("video_encode_to_decoded_ms_mean", images > 0 ? delay_sum_ms / images : 0.0, "ms");
+    report.add("video_encode_to_decoded_ms_max", delay_max_ms, "ms");
+    report.add("drone_thread_max_lateness_ms", s.max_lateness_s * 1000.0, "ms");
+    report.add("drone_thread_pacing_resets", static_cast<double>(s.pacing_resets), "count");
+    report.add("config_rejected", static_cast<double>(s.firmware.config_rejected), "count");
+    report.add("com_watchdog_events", static_cast<double>(s.firmware.com_watchdog_events), "count");
+    return ardrone_common::finishBench(report, args);
   }
   catch (const std::exception& e)
   {

@@ -4,12 +4,11 @@
 // Rates are per second of the benchmark thread's CPU time (one core). Decode = UvlcDecoder::decode (bitstream to planar
 // YCbCr) alone and followed by the rgb8 conversion the node publishes; encode = UvlcEncoder::encodeRgb. Quantizers 31
 // (the 1.0 firmware's default: table mode, steps of 2), 6 (the SDK's host default) and 1 (finest). Prints a table,
-// writes DIR/uvlc.json. The goal: decode >= 1000 fps at 320x240, so decoding is never the bottleneck of a 15 fps
-// stream.
+// writes DIR/uvlc.json (ardrone_common's bench report). The goal: decode >= 1000 fps at 320x240, so decoding is never
+// the bottleneck of a 15 fps stream.
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iterator>
@@ -17,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "ardrone_common/bench_report.h"
 #include "ardrone_driver/uvlc_codec.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/pave.h"
@@ -136,19 +136,13 @@ void benchSize(const std::vector<uint8_t>& rgb, int w, int h, int quant,
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  std::string data_dir = ARDRONE_DRIVER_TEST_DATA;
-  for (int i = 1; i + 1 < argc; i += 2)
+  ardrone_common::BenchArgs args("ardrone_driver: AR.Drone 1.0 UVLC codec throughput on one core.");
+  args.option("data", ARDRONE_DRIVER_TEST_DATA, "directory of pave.bin");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0)
-    {
-      out_dir = argv[i + 1];
-    }
-    else if (std::strcmp(argv[i], "--data") == 0)
-    {
-      data_dir = argv[i + 1];
-    }
+    return 2;
   }
+  const std::string data_dir = args.get("data");
   uint32_t width = 0;
   uint32_t height = 0;
   const std::vector<uint8_t> photo = ardrone_driver::firstIdrRgb(data_dir + "/pave.bin", width, height);
@@ -166,28 +160,24 @@ int main(int argc, char** argv)
     ardrone_driver::benchSize(qcif, 176, 144, quant, figures);
   }
 
-  std::printf("%-45s %14s\n", "bench_uvlc", "value");
+  ardrone_common::BenchReport report(
+      "uvlc",
+      "ardrone_driver UVLC codec (Release, one core): decode (bitstream to YCbCr 4:2:0), decode + rgb8, and encode "
+      "rates on a real photograph (first IDR of pave.bin, cropped to 320x240 and 176x144), quantizers 31 (firmware "
+      "default), 6 and 1; goal decode_320x240_q31_fps >= 1000. *_fps: pictures per second of one core's CPU time, "
+      "*_wall_fps: per second of wall time (lower when other processes share the core)");
   for (const auto& f : figures)
   {
-    std::printf("%-45s %14.2f\n", f.first.c_str(), f.second);
+    const auto endsWith = [&](const std::string& suffix)
+    {
+      return f.first.size() > suffix.size() &&
+             f.first.compare(f.first.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    report.add(f.first, f.second,
+               endsWith("_fps")     ? "fps"
+               : endsWith("_bytes") ? "bytes"
+               : endsWith("_db")    ? "dB"
+                                    : "");
   }
-  const std::string path = out_dir + "/uvlc.json";
-  std::ofstream json(path);
-  if (!json)
-  {
-    std::fprintf(stderr, "bench_uvlc: cannot write %s\n", path.c_str());
-    return 1;
-  }
-  json << "{\n  \"description\": \"ardrone_driver UVLC codec (Release, one core): decode (bitstream to YCbCr 4:2:0), "
-          "decode + rgb8, and encode rates on a real photograph (first IDR of pave.bin, cropped to 320x240 and "
-          "176x144), quantizers 31 (firmware default), 6 and 1; goal decode_320x240_q31_fps >= 1000\",\n";
-  json << "  \"units\": \"*_fps pictures per second of one core's CPU time, *_wall_fps per second of wall time "
-          "(lower when other processes share the core), *_bytes bytes, *_db dB (RGB PSNR against the source)\"";
-  for (const auto& f : figures)
-  {
-    json << ",\n  \"" << f.first << "\": " << f.second;
-  }
-  json << "\n}\n";
-  std::printf("bench_uvlc: wrote %s\n", path.c_str());
-  return 0;
+  return ardrone_common::finishBench(report, args);
 }
