@@ -5,7 +5,7 @@
        truth on /ground_truth/odometry) and ardrone_driver's ardrone_driver_node with drone_ip =
        bind_ip, the matching ports and the emulated cameras' 640x360 calibrations. The driver
        publishes the /ardrone/* topics after decoding the protocol, as with a real drone.
-     Parameters: config/sim.yaml (as ardrone_sim_node), src/ardrone_sim/config/emulator.yaml
+     Parameters: config/sim.yaml (as ardrone_sim_node), config/emulator.yaml
      (ports, watchdogs, video), config/driver.yaml. Both run on wall time: use_sim_time false.
      A Wi-Fi outage: rosservice call /ardrone_emulator/set_link false (true ends it). -->
 <launch>
@@ -21,10 +21,10 @@
   <arg name="control_port" default="5559"/>
   <arg name="driver" default="true" doc="also start ardrone_driver_node against the emulator"/>
   <arg name="config" default="$(dirname)/../../config/sim.yaml" doc="the simulator's parameters"/>
-  <arg name="emulator_config" default="$(dirname)/../../src/ardrone_emulator/config/emulator.yaml"/>
-  <arg name="bottom_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_bottom_emulated.yaml"
+  <arg name="emulator_config" default="$(dirname)/../../config/emulator.yaml"/>
+  <arg name="bottom_calibration" default="$(dirname)/../../config/camera_info/ardrone2_bottom_emulated.yaml"
        doc="camera_info YAML of the emulated bottom stream (the scaled intrinsics of the simulated camera)"/>
-  <arg name="front_calibration" default="$(dirname)/../../src/ardrone_emulator/config/ardrone2_front_emulated.yaml"/>
+  <arg name="front_calibration" default="$(dirname)/../../config/camera_info/ardrone2_front_emulated.yaml"/>
   <arg name="euler_angle_max_rad" default="0.52"
        doc="the driver's control:euler_angle_max: the largest value the drone accepts (docs/PROTOCOL.md §3.2), which config/sim.yaml flies too (config/driver.yaml's 0.21 would make the emulated drone 2.5x slower than ardrone_sim_node)"/>
   <arg name="video_latency_s" default="0.105"

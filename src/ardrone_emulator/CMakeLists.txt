@@ -73,8 +73,15 @@ install(TARGETS ${PROJECT_NAME}_node
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+# The suite's config/ holds the emulator's YAML and the emulated cameras' calibrations.
+#catkin_lint: ignore_once external_file
+install(FILES ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/emulator.yaml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
+)
+#catkin_lint: ignore_once external_file
+install(FILES ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/camera_info/ardrone2_bottom_emulated.yaml
+  ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/camera_info/ardrone2_front_emulated.yaml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config/camera_info
 )
 
 if(CATKIN_ENABLE_TESTING)
@@ -82,8 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     ardrone_add_gtest(emulator_${unit}_test test/unit/${unit}_test.cpp)
     target_link_libraries(emulator_${unit}_test ${PROJECT_NAME}_core)
     target_compile_definitions(emulator_${unit}_test PRIVATE
-      ARDRONE_CONFIG_DIR="${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}"
-      ARDRONE_EMULATOR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+      ARDRONE_CONFIG_DIR="${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}")
     if(TARGET ardrone_sim_worlds)
       add_dependencies(emulator_${unit}_test ardrone_sim_worlds)  # the generated floor textures
     endif()

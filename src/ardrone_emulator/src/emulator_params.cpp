@@ -13,7 +13,7 @@ namespace
 constexpr char kWhere[] = "ardrone_emulator parameters";
 
 // Every key of the `emulator:` section, declared once with its unit, range and meaning
-// (src/ardrone_emulator/config/emulator.yaml documents them for users). com_lost_action is read as
+// (config/emulator.yaml documents them for users). com_lost_action is read as
 // its text into `action`.
 void declare(ardrone_common::ParamSchema* s, EmulatorParams* p, std::string* action)
 {

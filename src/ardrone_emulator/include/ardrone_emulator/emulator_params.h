@@ -20,7 +20,7 @@ enum class ComLostAction
 };
 
 // The protocol emulator's own parameters (the `emulator:` section of the node's parameters; see
-// src/ardrone_emulator/config/emulator.yaml for every key). Ports are the drone's (docs/PROTOCOL.md
+// config/emulator.yaml for every key). Ports are the drone's (docs/PROTOCOL.md
 // §1.1); 0 binds an ephemeral port (tests), whose number Emulator reports after start().
 struct EmulatorParams
 {

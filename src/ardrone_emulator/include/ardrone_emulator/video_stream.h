@@ -51,7 +51,7 @@ void toStreamImage(const cv::Mat& image, cv::Mat* stream_image);
 
 // The intrinsics of the stream picture: the camera's, scaled and shifted by streamMapping (the
 // distortion coefficients act on normalised coordinates and stay the same). This is the
-// calibration the driver needs for the emulated camera (src/ardrone_emulator/config/*_emulated.yaml).
+// calibration the driver needs for the emulated camera (config/camera_info/*_emulated.yaml).
 visual_map::CameraIntrinsics streamIntrinsics(const visual_map::CameraIntrinsics& camera);
 
 // "" when `expected` describes the same camera as `actual` (same size, fx, fy, cx, cy within

@@ -41,7 +41,7 @@ EmulatorConfig readEmulatorConfig(const ros::NodeHandle& pnh)
   {
     ROS_WARN_NAMED("params",
                    "ardrone_emulator: unknown parameter %s/%s (ignored; see config/sim.yaml and "
-                   "src/ardrone_emulator/config/emulator.yaml)",
+                   "config/emulator.yaml)",
                    pnh.getNamespace().c_str(), key.c_str());
   }
   for (const std::string& what : config.ignored)

@@ -1,4 +1,4 @@
-// The emulator's shipped parameters: config/sim.yaml + src/ardrone_emulator/config/emulator.yaml load
+// The emulator's shipped parameters: config/sim.yaml + config/emulator.yaml load
 // and validate with no unknown key; the shipped emulated-camera calibrations describe the stream
 // picture of the cameras config/sim.yaml configures; bad values are refused with their key named.
 #include <string>
@@ -16,14 +16,13 @@ namespace ardrone_emulator
 namespace
 {
 constexpr char kConfigDir[] = ARDRONE_CONFIG_DIR;
-constexpr char kPackageConfigDir[] = ARDRONE_EMULATOR_CONFIG_DIR;
 
 // config/sim.yaml with emulator.yaml under `emulator`, as the launch file loads them.
 YAML::Node shippedTree()
 {
   YAML::Node root = YAML::LoadFile(std::string(kConfigDir) + "/sim.yaml");
   root["config_dir"] = kConfigDir;
-  root["emulator"] = YAML::LoadFile(std::string(kPackageConfigDir) + "/emulator.yaml");
+  root["emulator"] = YAML::LoadFile(std::string(kConfigDir) + "/emulator.yaml");
   return root;
 }
 
@@ -76,7 +75,7 @@ TEST(EmulatorConfig, ShippedCalibrationsDescribeTheStreamOfTheConfiguredCameras)
     const visual_map::CameraIntrinsics stream =
         streamIntrinsics(ardrone_sim::resolveCamera(cam.id, c.sim.sim.sensors.drone_model, cam.setup).intrinsics());
     const visual_map::CameraIntrinsics shipped =
-        ardrone_sim::loadCameraCalibration(std::string(kPackageConfigDir) + "/" + cam.file);
+        ardrone_sim::loadCameraCalibration(std::string(kConfigDir) + "/camera_info/" + cam.file);
     EXPECT_EQ(compareIntrinsics(shipped, stream, 1e-3), "") << cam.file << "; regenerate with:\n"
                                                             << cameraInfoYaml(stream, "ardrone_x");
   }

@@ -16,7 +16,7 @@
 namespace ardrone_emulator
 {
 // Reads ardrone_emulator_node's private parameters (config/sim.yaml's layout plus the `emulator:`
-// section of src/ardrone_emulator/config/emulator.yaml) and the calibration files they name. Throws
+// section of config/emulator.yaml) and the calibration files they name. Throws
 // std::invalid_argument naming the key; warns (named logger "params") about unknown keys and
 // about sim.yaml keys the emulator cannot honour.
 EmulatorConfig readEmulatorConfig(const ros::NodeHandle& pnh);
