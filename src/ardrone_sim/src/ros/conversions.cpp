@@ -251,49 +251,4 @@ sensor_msgs::CameraInfoPtr toCameraInfoMsg(const visual_map::PinholeCamera& came
   return m;
 }
 
-YAML::Node toYaml(const XmlRpc::XmlRpcValue& value)
-{
-  XmlRpc::XmlRpcValue v = value;  // the accessors are non-const
-  switch (v.getType())
-  {
-    case XmlRpc::XmlRpcValue::TypeBoolean:
-      return YAML::Node(static_cast<bool>(v));
-    case XmlRpc::XmlRpcValue::TypeInt:
-      return YAML::Node(static_cast<int>(v));
-    case XmlRpc::XmlRpcValue::TypeDouble:
-      return YAML::Node(static_cast<double>(v));
-    case XmlRpc::XmlRpcValue::TypeString:
-    {
-      YAML::Node n(static_cast<std::string>(v));
-      n.SetTag("!");
-      return n;
-    }
-    case XmlRpc::XmlRpcValue::TypeArray:
-    {
-      YAML::Node n(YAML::NodeType::Sequence);
-      for (int i = 0; i < v.size(); ++i)
-      {
-        n.push_back(toYaml(v[i]));
-      }
-      return n;
-    }
-    case XmlRpc::XmlRpcValue::TypeStruct:
-    {
-      YAML::Node n(YAML::NodeType::Map);
-      for (auto it = v.begin(); it != v.end(); ++it)
-      {
-        n[it->first] = toYaml(it->second);
-      }
-      return n;
-    }
-    default:
-    {
-      // Dates and binary blobs have no place in the parameters: a quoted marker refuses them.
-      YAML::Node n(std::string("<unsupported parameter type>"));
-      n.SetTag("!");
-      return n;
-    }
-  }
-}
-
 }  // namespace ardrone_sim

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ardrone_common/ros/param_reader.h"
 #include "ardrone_sim/ros/conversions.h"
 #include "ardrone_sim/sim_config.h"
 
@@ -134,17 +135,17 @@ TEST(Conversions, ParameterTypesSurviveTheTripToYaml)
   p["environment"]["magnetic_field_t"][0] = 1e-5;
   p["environment"]["magnetic_field_t"][1] = 0.0;
   p["environment"]["magnetic_field_t"][2] = -4e-5;
-  const SimConfig c = simConfigFromYaml(toYaml(p), nullptr);
+  const SimConfig c = simConfigFromYaml(ardrone_common::toYaml(p), nullptr);
   EXPECT_DOUBLE_EQ(c.node.speed, 2.0);
   EXPECT_EQ(c.sim.seed, 7u);
   EXPECT_FALSE(c.sim.noise.enabled);
   EXPECT_DOUBLE_EQ(c.sim.sensors.magnetic_field_world_t.z(), -4e-5);
   // A number given as a string on the parameter server is refused.
   p["speed"] = std::string("2.0");
-  EXPECT_THROW(simConfigFromYaml(toYaml(p), nullptr), std::invalid_argument);
+  EXPECT_THROW(simConfigFromYaml(ardrone_common::toYaml(p), nullptr), std::invalid_argument);
   p["speed"] = 2.0;
   p["seed"] = 7.5;
-  EXPECT_THROW(simConfigFromYaml(toYaml(p), nullptr), std::invalid_argument);
+  EXPECT_THROW(simConfigFromYaml(ardrone_common::toYaml(p), nullptr), std::invalid_argument);
 }
 
 TEST(Conversions, TwistFollowsTheHoverRule)

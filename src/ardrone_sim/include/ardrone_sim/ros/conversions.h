@@ -14,8 +14,6 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <sensor_msgs/Range.h>
-#include <xmlrpcpp/XmlRpcValue.h>
-#include <yaml-cpp/yaml.h>
 
 #include "ardrone_sim/camera.h"
 #include "ardrone_sim/command.h"
@@ -69,10 +67,6 @@ geometry_msgs::TransformStamped toTransformMsg(const Eigen::Isometry3d& T_parent
 sensor_msgs::ImagePtr toImageMsg(const CameraFrame& frame, const std::string& frame_id);
 sensor_msgs::CameraInfoPtr toCameraInfoMsg(const visual_map::PinholeCamera& camera, const ros::Time& stamp,
                                            const std::string& frame_id);
-
-// A parameter tree from the parameter server as YAML, keeping the types: strings become quoted
-// scalars (so a string is never read as a number), ints, doubles and bools plain scalars.
-YAML::Node toYaml(const XmlRpc::XmlRpcValue& value);
 
 }  // namespace ardrone_sim
 
