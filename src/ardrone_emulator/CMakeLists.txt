@@ -75,12 +75,12 @@ install(DIRECTORY include/${PROJECT_NAME}/
 )
 # The suite's config/ holds the emulator's YAML and the emulated cameras' calibrations.
 #catkin_lint: ignore_once external_file
-install(FILES ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/emulator.yaml
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/emulator.yaml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
 )
 #catkin_lint: ignore_once external_file
-install(FILES ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/camera_info/ardrone2_bottom_emulated.yaml
-  ${ARDRONE_EMULATOR_SUITE_CONFIG_DIR}/camera_info/ardrone2_front_emulated.yaml
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_bottom_emulated.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_front_emulated.yaml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config/camera_info
 )
 
