@@ -90,15 +90,15 @@ install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/ekf.yaml
 
 if(CATKIN_ENABLE_TESTING)
   set(EKF_SYNTHETIC test/common/synthetic.cpp)
-  catkin_add_gtest(${PROJECT_NAME}_test_models test/unit/ekf_models_test.cpp)
+  ardrone_add_gtest(${PROJECT_NAME}_test_models test/unit/ekf_models_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test_models ${PROJECT_NAME}_core)
   target_compile_options(${PROJECT_NAME}_test_models PRIVATE ${EKF_WARNINGS})
 
-  catkin_add_gtest(${PROJECT_NAME}_test_estimator test/unit/estimator_test.cpp ${EKF_SYNTHETIC})
+  ardrone_add_gtest(${PROJECT_NAME}_test_estimator test/unit/estimator_test.cpp ${EKF_SYNTHETIC})
   target_link_libraries(${PROJECT_NAME}_test_estimator ${PROJECT_NAME}_core)
   target_compile_options(${PROJECT_NAME}_test_estimator PRIVATE ${EKF_WARNINGS})
 
-  catkin_add_gtest(${PROJECT_NAME}_test_trajectory test/unit/trajectory_test.cpp ${EKF_SYNTHETIC})
+  ardrone_add_gtest(${PROJECT_NAME}_test_trajectory test/unit/trajectory_test.cpp ${EKF_SYNTHETIC})
   target_link_libraries(${PROJECT_NAME}_test_trajectory ${PROJECT_NAME}_core)
   target_compile_options(${PROJECT_NAME}_test_trajectory PRIVATE ${EKF_WARNINGS})
 
@@ -127,7 +127,7 @@ if(CATKIN_ENABLE_TESTING)
     message(STATUS "${PROJECT_NAME}: ardrone_sim or ardrone_autopilot not in this build: simulator tests skipped")
   endif()
 
-  catkin_add_gtest(${PROJECT_NAME}_test_config test/unit/config_test.cpp)
+  ardrone_add_gtest(${PROJECT_NAME}_test_config test/unit/config_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test_config ${PROJECT_NAME}_core)
   target_compile_options(${PROJECT_NAME}_test_config PRIVATE ${EKF_WARNINGS})
   target_compile_definitions(${PROJECT_NAME}_test_config PRIVATE

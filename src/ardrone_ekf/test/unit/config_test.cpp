@@ -86,9 +86,3 @@ TEST(Config, LoaderRefusesMistypedAndMissingKeysAndReportsUnknownOnes)
 }
 
 }  // namespace ardrone_ekf
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

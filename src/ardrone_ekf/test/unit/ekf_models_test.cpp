@@ -408,9 +408,3 @@ TEST(Params, ValidateNamesTheBadField)
 }
 
 }  // namespace ardrone_ekf
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -475,9 +475,3 @@ TEST(Recovery, ZeroFixesSwitchesRecoveryOff)
 }
 
 }  // namespace ardrone_ekf
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

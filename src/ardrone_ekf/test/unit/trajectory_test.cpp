@@ -294,9 +294,3 @@ TEST(FigureEight, DelayedFixAppliedAtItsStampBeatsApplyingItAtArrival)
 }
 
 }  // namespace ardrone_ekf
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
