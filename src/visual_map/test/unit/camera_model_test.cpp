@@ -299,9 +299,3 @@ TEST(Mount, CameraPoseInWorld)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -122,9 +122,3 @@ TEST(ElevationMap, BadEchoesAreSkipped)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -140,9 +140,3 @@ TEST(FeatureExtractor, BadImagesAreRefusedOrEmpty)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

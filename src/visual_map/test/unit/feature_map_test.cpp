@@ -174,9 +174,3 @@ TEST(FeatureMap, WindowQueryReturnsExactlyTheCellsInside)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -602,9 +602,3 @@ TEST(Homography, StraightDownIsAScaledFlip)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

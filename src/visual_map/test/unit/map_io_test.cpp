@@ -225,9 +225,3 @@ TEST(MapIo, FeatureFileChecksVersionChecksumAndSize)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

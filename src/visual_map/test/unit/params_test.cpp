@@ -63,9 +63,3 @@ TEST(Params, BadValuesAreRefusedNamingTheKey)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

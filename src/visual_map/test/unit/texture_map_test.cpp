@@ -229,9 +229,3 @@ TEST(TextureMap, MosaicRoundTripsThroughSetMosaic)
 
 }  // namespace
 }  // namespace visual_map
-
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
