@@ -28,23 +28,33 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavutil libswscale
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ardrone_video_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${ARDRONE_DRIVER_CATKIN_DEPS}
   DEPENDS EIGEN3 YAML_CPP
 )
 
 # ROS-free protocol library: no catkin include directories on purpose, and a configure-time check
 # that none of its files includes a ROS or message header.
+# The connection (DroneClient) and the AR.Drone 1.0 video (the UVLC codec and the UDP 5555 link)
+# are part of it.
 set(ARDRONE_DRIVER_CORE_SOURCES
+  src/ardrone1_images.cpp
   src/config_handshake.cpp
   src/driver_params.cpp
+  src/drone_client.cpp
+  src/drone_client_loops.cpp
+  src/drone_client_video.cpp
   src/drone_link.cpp
+  src/uvlc_video_link.cpp
   src/video_decoder.cpp
 )
 set(ARDRONE_DRIVER_CORE_HEADERS
+  include/${PROJECT_NAME}/ardrone1_camera.h
   include/${PROJECT_NAME}/config_handshake.h
   include/${PROJECT_NAME}/driver_params.h
+  include/${PROJECT_NAME}/drone_client.h
   include/${PROJECT_NAME}/drone_link.h
+  include/${PROJECT_NAME}/uvlc_video_link.h
   include/${PROJECT_NAME}/video_decoder.h
 )
 foreach(f ${ARDRONE_DRIVER_CORE_SOURCES} ${ARDRONE_DRIVER_CORE_HEADERS})
@@ -72,12 +82,13 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 # Thin ROS layer: conversions, parameter reader, the wrapper class.
 add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
+  src/ros/driver_diagnostics.cpp
   src/ros/driver_ros.cpp
   src/ros/param_reader.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ardrone_video_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
@@ -140,21 +151,20 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
-  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
-  target_link_libraries(driver_rostest ardrone_video_core ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
-  target_include_directories(driver_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_compile_definitions(driver_rostest PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-  add_dependencies(driver_rostest ${PROJECT_NAME}_node)
-  add_rostest(test/ros/driver_model1.test DEPENDENCIES driver_rostest)
+  # AR.Drone 1.0: the node against a loopback peer (until the emulator speaks 1.0).
+  add_rostest_gtest(driver_model1_rostest test/ros/driver_model1.test test/ros/driver_model1_rostest.cpp)
+  target_link_libraries(driver_model1_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(driver_model1_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_options(driver_model1_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  add_dependencies(driver_model1_rostest ${PROJECT_NAME}_node)
 
   # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
   find_package(ardrone_emulator REQUIRED)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
   set(ARDRONE_DRIVER_EMULATOR_DEFINITIONS ARDRONE_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
-  foreach(unit emulator video_stream)
+  foreach(unit drone_client emulator video_stream)
     catkin_add_gtest(driver_${unit}_test test/emulator/${unit}_test.cpp)
-    target_link_libraries(driver_${unit}_test ardrone_video_core ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
+    target_link_libraries(driver_${unit}_test ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES} gtest_main)
     target_include_directories(driver_${unit}_test SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
     target_compile_options(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
     target_compile_definitions(driver_${unit}_test PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
@@ -163,55 +173,32 @@ if(CATKIN_ENABLE_TESTING)
   # The same in model 1 (an AR.Drone 1.0: UVLC video over UDP, 176x144 bottom images).
   add_rostest(test/emulator/emulator_model1.test DEPENDENCIES ${PROJECT_NAME}_node)
 
+  # The node against the emulator in the test process, with its fault injection.
+  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
+  target_link_libraries(driver_rostest ${ardrone_emulator_LIBRARIES} ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(driver_rostest SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+  target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
+  target_compile_definitions(driver_rostest PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
+  add_dependencies(driver_rostest ${PROJECT_NAME}_node)
+
   # Benchmark of the emulator over loopback, with this driver's session as the client: navdata rate,
   # video fps, encode latency (scripts/bench runs it as bench_emulator --out DIR).
   add_executable(bench_emulator bench/bench_emulator.cpp)
-  target_link_libraries(bench_emulator ardrone_video_core ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
+  target_link_libraries(bench_emulator ${PROJECT_NAME}_core ${ardrone_emulator_LIBRARIES})
   target_include_directories(bench_emulator SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS})
   target_compile_options(bench_emulator PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(bench_emulator PRIVATE ${ARDRONE_DRIVER_EMULATOR_DEFINITIONS})
   install(TARGETS bench_emulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   if(TARGET ardrone_sim_worlds)
-    foreach(t driver_emulator_test driver_video_stream_test bench_emulator)
+    foreach(t driver_drone_client_test driver_emulator_test driver_rostest driver_video_stream_test bench_emulator)
       add_dependencies(${t} ardrone_sim_worlds)  # the generated floor textures
     endforeach()
   endif()
 endif()
 
-# AR.Drone 1.0 video, the client side: the UDP 5555 video link and the camera images cut from its
-# pictures. ROS-free, on top of the protocol core (the UVLC codec, the 1.0's camera layout, PaVE
-# headers, sockets), with the same no-ROS-include check.
-set(ARDRONE_VIDEO_CORE_SOURCES
-  src/ardrone1_images.cpp
-  src/uvlc_video_link.cpp
-)
-set(ARDRONE_VIDEO_CORE_FILES
-  ${ARDRONE_VIDEO_CORE_SOURCES}
-  include/${PROJECT_NAME}/ardrone1_camera.h
-  include/${PROJECT_NAME}/uvlc_video_link.h
-)
-foreach(f ${ARDRONE_VIDEO_CORE_FILES})
-  file(STRINGS ${f} ros_includes REGEX "#include [<\"](ros/|tf2|[a-z_]+_msgs/|${PROJECT_NAME}/ros/)")
-  if(ros_includes)
-    message(FATAL_ERROR "${f} is part of the ROS-free video core but includes: ${ros_includes}")
-  endif()
-endforeach()
-add_library(ardrone_video_core ${ARDRONE_VIDEO_CORE_SOURCES})
-target_include_directories(ardrone_video_core PUBLIC include)
-# Its headers include the protocol's (PaVE, sockets): users add ARDRONE_DRIVER_CORE_INCLUDES, as
-# for the driver core.
-target_include_directories(ardrone_video_core SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-target_link_libraries(ardrone_video_core PUBLIC ${PROJECT_NAME}_core)
-target_compile_options(ardrone_video_core PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-install(TARGETS ardrone_video_core
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
-)
-
 # Benchmark (scripts/bench runs it as bench_uvlc --out DIR).
 add_executable(bench_uvlc bench/bench_uvlc.cpp)
-target_link_libraries(bench_uvlc ardrone_video_core)
+target_link_libraries(bench_uvlc ${PROJECT_NAME}_core)
 target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 target_include_directories(bench_uvlc SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
@@ -219,7 +206,7 @@ install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
-  target_link_libraries(driver_uvlc_codec_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_codec_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_codec_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
@@ -227,14 +214,14 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
-  target_link_libraries(driver_uvlc_fuzz_corpus_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
   catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
-  target_link_libraries(driver_uvlc_video_link_test ardrone_video_core gtest_main)
+  target_link_libraries(driver_uvlc_video_link_test ${PROJECT_NAME}_core gtest_main)
   target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_include_directories(driver_uvlc_video_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 endif()
