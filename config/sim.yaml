@@ -108,7 +108,7 @@ noise:
     sigma_rad: 0.003          # rad, Gauss-Markov noise. Default 0.003.
     correlation_s: 0.1        # s. Default 0.1.
     trim_sigma_rad: 0.005     # rad, constant roll/pitch trim error, removed by /ardrone/flattrim. Default 0.005.
-  yaw_drift:                  # reported yaw drifts with a slowly varying rate error
+  yaw_drift:                  # reported yaw drifts with a slowly varying rate error (a z gyro bias: also on the reported gyro)
     enabled: true
     rate_sigma_radps: 0.0005  # rad/s, standard deviation of the rate error. Default 0.0005.
     correlation_s: 60.0       # s. Default 60.

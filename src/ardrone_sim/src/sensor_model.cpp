@@ -92,9 +92,11 @@ const SensorSample& SensorModel::update(const DroneState& truth, const World& wo
           ? Eigen::Vector3d(attitude_noise_[0].step(dt_s), attitude_noise_[1].step(dt_s), attitude_noise_[2].step(dt_s))
           : Eigen::Vector3d::Zero();
   const Eigen::Vector2d trim = att_on ? trim_rad_ : Eigen::Vector2d::Zero();
+  double yaw_rate_error_radps = 0.0;
   if (nz.on(nz.yaw_drift.enabled))
   {
-    yaw_drift_rad_ += yaw_drift_rate_.step(dt_s) * dt_s;
+    yaw_rate_error_radps = yaw_drift_rate_.step(dt_s);
+    yaw_drift_rad_ += yaw_rate_error_radps * dt_s;
   }
   s.roll_rad = truth.roll_rad + trim.x() + att_noise.x();
   s.pitch_rad = truth.pitch_rad + trim.y() + att_noise.y();
@@ -124,7 +126,8 @@ const SensorSample& SensorModel::update(const DroneState& truth, const World& wo
   have_prev_ = true;
   const Eigen::Matrix3d R = truth.rotation();
   Eigen::Vector3d accel = R.transpose() * (a_world + Eigen::Vector3d(0.0, 0.0, kGravityMps2));
-  Eigen::Vector3d gyro = truth.angular_velocity_radps;
+  // The onboard yaw is the integrated gyro: the rate error that drifts it is the z gyro's bias.
+  Eigen::Vector3d gyro = truth.angular_velocity_radps + Eigen::Vector3d(0.0, 0.0, yaw_rate_error_radps);
   if (nz.on(nz.imu.enabled))
   {
     for (int i = 0; i < 3; ++i)
