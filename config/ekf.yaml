@@ -84,10 +84,8 @@ surface_drift_mps: 0.0005
 # default 0.03).
 # Fitted by calibrate_ekf on the default simulator (a 20000 s hover; README "Noise parameters"):
 # velocity_sigma_mps 0.0381 (per-axis error, only used when /ardrone/velocity carries no covariance; the
-# simulator's own messages say 0.0386), velocity_xy_correlation_s 0.0500. The sonar's fit, 0.0100 (the
-# echo against this filter's sonar model at the true pose above 0.3 m), is NOT used: with it the
-# simulator rostest with fixes saw surface mis-steps (z off by 0.74 m), the gates (5 sigma) then being
-# tighter than the cone's model error at take-off and box edges; sonar_sigma_m stays 0.02.
+# simulator's own messages say 0.0386), velocity_xy_correlation_s 0.0500, sonar_sigma_m 0.0100 (the echo
+# against this filter's sonar model, cone included, at the true pose above 0.3 m).
 velocity_sigma_mps: 0.0381
 # Correlation time of the horizontal velocity error (s). The onboard optical-flow velocity is filtered on
 # the drone, so its error is far from white; each horizontal velocity variance is inflated by
@@ -97,8 +95,15 @@ velocity_sigma_mps: 0.0381
 velocity_xy_correlation_s: 0.05
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
+# true = the onboard yaw's variance is the message's when it carries one, as for the other inputs; false =
+# always imu_yaw_sigma_rad. This filter carries the onboard yaw's drift in its yaw_offset and
+# yaw_offset_rate states, so its measurement noise must be the white part of the error only, while a
+# message's yaw variance is the publisher's whole uncertainty of the yaw, drift included (the simulator
+# reports a minute of drift, the driver config/driver.yaml's sigma): the drift would count twice. A
+# variance at or above unused_variance still means "not measured". Default: false.
+imu_yaw_sigma_from_message: false
 accel_sigma_mps2: 1.5
-sonar_sigma_m: 0.02
+sonar_sigma_m: 0.01
 pose_sigma_xy_m: 0.05
 pose_sigma_yaw_rad: 0.03
 # A message variance at or above this marks that component as not measured (e.g. the fix's z, roll and
@@ -173,6 +178,12 @@ sonar_mount_xyz_m: [0.0, 0.0, -0.03]
 sonar_mount_xyzw: [0.0, 0.7071067811865476, 0.0, 0.7071067811865476]
 # Readings taken with the beam tilted more than this from the vertical are dropped (rad). Default: 0.6.
 sonar_max_tilt_rad: 0.6
+# Half angle of the sonar's cone (rad). The first echo returns from the part of the cone nearest the
+# vertical, so the range is the height above the surface over cos(max(0, tilt - half angle)), not over
+# cos(tilt): tilted 0.5 rad at 0.8 m, the pencil-beam model expects 9 cm more than the echo, which the
+# sonar gate then rejects, or reads as a surface step. 0 = a pencil beam. The value is the simulator's
+# sonar.cone_half_angle_rad; for a real drone, measure it (README "Noise parameters"). Default: 0.0.
+sonar_cone_half_angle_rad: 0.26
 
 # ---- Timing --------------------------------------------------------------------------------------------
 # Length of the history of states, covariances and measurements (s). A late fix (the localizer's arrive

@@ -465,6 +465,14 @@ UpdateResult Ekf::updateImu(FilterState& s, const ImuMeasurement& m, double gate
   s.gyro_radps = m.gyro_radps;
 
   const bool yaw_selected = sel.count > 0 && sel.slot[sel.count - 1] == 2;
+  if (yaw_selected && !params_.imu_yaw_sigma_from_message)
+  {
+    // The drift is in the yaw-offset states: the measurement noise is the white part only.
+    const int k = sel.count - 1;
+    sel.R.row(k).setZero();
+    sel.R.col(k).setZero();
+    sel.R(k, k) = params_.imu_yaw_sigma_rad * params_.imu_yaw_sigma_rad;
+  }
   if (yaw_selected && !s.yaw_offset_initialized)
   {
     // The onboard yaw origin is arbitrary: the first one defines the offset to the map yaw.
@@ -688,6 +696,33 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
   return combined;
 }
 
+namespace
+{
+// The cosine that turns the sonar's height above the surface into its first echo's range: of the
+// beam's tilt less the cone's half angle, 1 while the cone contains the vertical; and its derivative
+// by the beam's cosine.
+double sonarConeCos(double beam_cos, double cone_half_angle_rad, double* derivative)
+{
+  const double tilt = std::acos(std::clamp(beam_cos, -1.0, 1.0));
+  if (tilt <= cone_half_angle_rad)
+  {
+    if (derivative != nullptr)
+    {
+      *derivative = 0.0;
+    }
+    return 1.0;
+  }
+  // cos(tilt - alpha) = c cos(alpha) + sin(tilt) sin(alpha), sin(tilt) = sqrt(1 - c^2).
+  const double s = std::sqrt(std::max(1.0 - beam_cos * beam_cos, 1e-12));
+  const double ca = std::cos(cone_half_angle_rad), sa = std::sin(cone_half_angle_rad);
+  if (derivative != nullptr)
+  {
+    *derivative = ca - beam_cos * sa / s;
+  }
+  return beam_cos * ca + s * sa;
+}
+}  // namespace
+
 double Ekf::expectedRange(const FilterState& s, double* beam_cos) const
 {
   const Eigen::Matrix3d R = rotationFromRpy(s.x(kRoll), s.x(kPitch), s.x(kYaw));
@@ -697,7 +732,7 @@ double Ekf::expectedRange(const FilterState& s, double* beam_cos) const
   {
     *beam_cos = c;
   }
-  return (z_sonar - s.x(kSurface)) / c;
+  return (z_sonar - s.x(kSurface)) / sonarConeCos(c, params_.sonar_cone_half_angle_rad, nullptr);
 }
 
 UpdateResult Ekf::updateSonar(FilterState& s, const SonarMeasurement& m, double gate_sigma) const
@@ -724,18 +759,22 @@ UpdateResult Ekf::updateSonar(FilterState& s, const SonarMeasurement& m, double 
   rotationDerivatives(r, p, y, &dr, &dp, &dy);
   // Sonar height above map z = 0 and the cosine of the beam to the vertical (positive = looking down).
   const double z_sonar = s.x(kPz) + R.row(2).dot(sonar_xyz_m_);
-  const double c = -R.row(2).dot(sonar_beam_);
-  if (c < std::cos(params_.sonar_max_tilt_rad))
+  const double beam_cos = -R.row(2).dot(sonar_beam_);
+  if (beam_cos < std::cos(params_.sonar_max_tilt_rad))
   {
     result.outcome = Outcome::kSkipped;
     result.message = "sonar beam tilted beyond sonar_max_tilt_rad";
     return result;
   }
   const double dz_dr = dr.row(2).dot(sonar_xyz_m_), dz_dp = dp.row(2).dot(sonar_xyz_m_);
-  const double dc_dr = -dr.row(2).dot(sonar_beam_), dc_dp = -dp.row(2).dot(sonar_beam_);
+  // The first echo comes from the part of the cone nearest the vertical: the range is the height over
+  // the cosine of the beam's tilt less the cone's half angle (1 while the cone contains the vertical).
+  double dcone_dc = 0.0;
+  const double c = sonarConeCos(beam_cos, params_.sonar_cone_half_angle_rad, &dcone_dc);
+  const double dc_dr = -dr.row(2).dot(sonar_beam_) * dcone_dc, dc_dp = -dp.row(2).dot(sonar_beam_) * dcone_dc;
   const double sigma2 = params_.sonar_sigma_m * params_.sonar_sigma_m;
 
-  // r = (z_sonar - surface) / c.
+  // r = (z_sonar - surface) / c, c the cone's cosine.
   const auto jacobian = [&](double height)
   {
     MeasJac H = MeasJac::Zero(1, kStateSize);

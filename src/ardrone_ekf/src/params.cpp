@@ -34,6 +34,8 @@ void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
   s.add("velocity_xy_correlation_s", p.velocity_xy_correlation_s).unit("s").min(0.0).doc("0 = white");
   s.add("tilt_sigma_rad", p.tilt_sigma_rad).unit("rad").above(0.0);
   s.add("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad).unit("rad").above(0.0);
+  s.add("imu_yaw_sigma_from_message", p.imu_yaw_sigma_from_message)
+      .doc("false = imu_yaw_sigma_rad, the message's yaw variance ignored (the drift is a state)");
   s.add("accel_sigma_mps2", p.accel_sigma_mps2).unit("m/s^2").above(0.0);
   s.add("sonar_sigma_m", p.sonar_sigma_m).unit("m").above(0.0);
   s.add("pose_sigma_xy_m", p.pose_sigma_xy_m).unit("m").above(0.0);
@@ -64,6 +66,11 @@ void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
   s.add("sonar_mount_xyz_m", p.sonar_mount_xyz_m).unit("m");
   s.add("sonar_mount_xyzw", p.sonar_mount_xyzw).doc("unit quaternion x y z w");
   s.add("sonar_max_tilt_rad", p.sonar_max_tilt_rad).unit("rad").above(0.0).below(1.5);
+  s.add("sonar_cone_half_angle_rad", p.sonar_cone_half_angle_rad)
+      .unit("rad")
+      .min(0.0)
+      .below(1.0)
+      .doc("0 = pencil beam");
   s.add("history_length_s", p.history_length_s).unit("s").above(0.0).max(60.0).doc("memory grows with it");
   s.add("reset_on_time_jump", p.reset_on_time_jump);
   s.add("max_gap_s", p.max_gap_s).unit("s").above(0.0);

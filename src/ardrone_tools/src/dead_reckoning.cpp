@@ -87,14 +87,17 @@ SampleMeasurements measurementsOf(const ardrone_sim::SensorSample& s, const ardr
   return m;
 }
 
-// The range the EKF's sonar model expects over the floor at the true pose.
-double expectedFloorRange(const ardrone_sim::DroneState& truth, const Eigen::Isometry3d& T_base_sonar)
+// The range the EKF's sonar model expects over the floor at the true pose (the first echo of a cone
+// of that half angle: the height over the cosine of the beam's tilt less the half angle).
+double expectedFloorRange(const ardrone_sim::DroneState& truth, const Eigen::Isometry3d& T_base_sonar,
+                          double cone_half_angle_rad)
 {
   const Eigen::Matrix3d R = truth.rotation();
   const Eigen::Vector3d beam = T_base_sonar.linear() * Eigen::Vector3d::UnitX();
   const double c = -R.row(2).dot(beam);
   const double z = truth.position_m.z() + R.row(2).dot(T_base_sonar.translation());
-  return c > 0.1 ? z / c : std::numeric_limits<double>::quiet_NaN();
+  const double tilt = std::acos(std::clamp(c, -1.0, 1.0));
+  return c > 0.1 ? z / std::cos(std::max(0.0, tilt - cone_half_angle_rad)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 ardrone_sim::PilotCommand pilotCommand(const ardrone_autopilot::DriveCommand& c)
@@ -225,7 +228,8 @@ FlightResult flyDeadReckoning(const DeadReckoningSetup& setup)
       result.calibration.nav.push_back(ns);
       if (m.has_sonar && s.sonar_valid)
       {
-        result.calibration.sonar.push_back({s.sonar_time_s, s.sonar_range_m, expectedFloorRange(truth, T_bs)});
+        result.calibration.sonar.push_back(
+            {s.sonar_time_s, s.sonar_range_m, expectedFloorRange(truth, T_bs, ep.sonar_cone_half_angle_rad)});
       }
     }
 

@@ -55,6 +55,12 @@ struct EkfParams
   double velocity_xy_correlation_s = 0.05;
   double tilt_sigma_rad = 0.01;
   double imu_yaw_sigma_rad = 0.01;
+  // true = the onboard yaw's variance is the message's (when it carries one); false = always
+  // imu_yaw_sigma_rad. The filter carries the onboard yaw's drift in its yaw-offset states, so the
+  // measurement noise must be the white part of the error only; a message's yaw variance is the
+  // publisher's whole uncertainty of the yaw (drift included), which would count the drift twice. A
+  // variance at or above unused_variance still means "not measured" either way.
+  bool imu_yaw_sigma_from_message = false;
   // The accelerometer's sigma is also a floor on the variance its messages claim (the paper's
   // unreliable accelerometer; an onboard tilt error makes gravity look like motion).
   double accel_sigma_mps2 = 1.5;
@@ -109,6 +115,9 @@ struct EkfParams
   std::array<double, 4> sonar_mount_xyzw{{0.0, 0.7071067811865476, 0.0, 0.7071067811865476}};
   // Readings whose beam is tilted further than this from the vertical are dropped.
   double sonar_max_tilt_rad = 0.6;
+  // Half angle of the sonar's cone (rad). The first echo comes from the part of the cone nearest the
+  // vertical, so the range is the height over cos(max(0, tilt - half angle)); 0 = a pencil beam.
+  double sonar_cone_half_angle_rad = 0.0;
 
   // History kept for late measurements (state, covariance and measurements), seconds.
   double history_length_s = 2.0;
