@@ -244,7 +244,9 @@ TEST(Velocity, VerticalStepDoesNotHoldUpTheHorizontalPart)
 
 TEST(Imu, FirstOnboardYawDefinesTheOffsetThenTiltIsFused)
 {
-  Ekf ekf(baseParams());
+  EkfParams p = baseParams();
+  p.imu_yaw_sigma_from_message = true;  // the message's yaw variance, 1e-6
+  Ekf ekf(p);
   FilterState s = ekf.initialState(0.0);
   // Onboard yaw = map yaw (0.3) + an arbitrary origin of 2.0 rad.
   ImuMeasurement m = imuAt(0.0, 0.05, -0.04, 2.3);
@@ -263,6 +265,21 @@ TEST(Imu, FirstOnboardYawDefinesTheOffsetThenTiltIsFused)
   const double turn_var = 4e-5 / (std::cos(0.04) * std::cos(0.04));
   EXPECT_NEAR(s.x(kYaw), 0.3 + 0.01 * turn_var / (turn_var + 4e-7 + 2e-6), 1e-5);
   EXPECT_NEAR(s.x(kYawOffset), 2.0, 1e-3);
+}
+
+// By default the message's yaw variance (the publisher's whole uncertainty, drift included) is replaced
+// by imu_yaw_sigma_rad: the drift is the filter's own yaw-offset state.
+TEST(Imu, MessageYawVarianceIsReplacedByTheWhiteNoiseSigma)
+{
+  EkfParams p = baseParams();
+  p.imu_yaw_sigma_rad = 0.02;
+  Ekf ekf(p);
+  FilterState s = ekf.initialState(0.0);
+  const double yaw_var = s.P(kYaw, kYaw);
+  ImuMeasurement m = imuAt(0.0, 0.0, 0.0, 1.5);
+  m.orientation_cov(2, 2) = 0.09;  // 0.3 rad, as if a long drift were included
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_NEAR(s.P(kYawOffset, kYawOffset), yaw_var + 0.02 * 0.02, 1e-12);
 }
 
 TEST(Imu, HugeYawVarianceMeansYawIsNotMeasured)
