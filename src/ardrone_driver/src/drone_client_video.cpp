@@ -193,6 +193,12 @@ void DroneClient::videoUdpLoop()
       ++video_.unlabelled;
       continue;
     }
+    for (DecodedImage* view : {&front, &bottom})
+    {
+      view->view_channel = channel;
+      view->picture_width = picture.header.width;
+      view->picture_height = picture.header.height;
+    }
     // ardrone/image_raw carries the large image of the channel (front on 0 and 2, bottom on 1 and 3).
     const bool bottom_large = channel == 1 || channel == 3;
     if (shown & kArdrone1Bottom)

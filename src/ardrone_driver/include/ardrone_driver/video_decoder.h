@@ -20,6 +20,11 @@ struct DecodedImage
   uint32_t frame_number = 0;  // PaVE frame number
   uint32_t timestamp_ms = 0;  // PaVE timestamp (drone clock)
   double arrival_s = 0.0;     // caller's clock when the frame's last byte arrived
+  // An AR.Drone 1.0 view: the video channel and the size of the UVLC picture this image was cut
+  // from (its camera_info is the view's, not the full camera's); -1 = a whole picture (2.0).
+  int view_channel = -1;
+  uint32_t picture_width = 0;
+  uint32_t picture_height = 0;
 };
 
 // Outcome of feeding one PaVE frame to the decoder.

@@ -173,6 +173,17 @@ void DriverRos::publishImage(DecodedImage& image, bool bottom, bool active)
   auto msg = boost::make_shared<sensor_msgs::Image>();
   toImageMsg(image, stamp, frame_id, *msg);
   auto info = boost::make_shared<sensor_msgs::CameraInfo>((bottom ? bottom_info_ : front_info_)->getCameraInfo());
+  // A 1.0 view (a crop or a picture-in-picture inset of the UVLC picture) gets the view's
+  // intrinsics from the full camera's calibration; left as loaded when that is not possible.
+  if (image.view_channel >= 0 &&
+      !toArdrone1ViewCameraInfo(image.view_channel, bottom, static_cast<int>(image.picture_width),
+                                static_cast<int>(image.picture_height), *info))
+  {
+    ROS_WARN_ONCE_NAMED("video",
+                        "%s calibration (%ux%u) is not of the AR.Drone 1.0's full camera image: camera_info "
+                        "of the view on channel %d left as loaded",
+                        bottom ? "bottom" : "front", info->width, info->height, image.view_channel);
+  }
   if (info->width == 0 || info->height == 0)
   {
     info->width = msg->width;
