@@ -26,6 +26,20 @@ ground_truth_rate_hz: 200.0   # /ground_truth/odometry and tf map -> ground_trut
 publish_ground_truth_tf: true # broadcast tf map -> ground_truth (for rviz; never map -> odom). Default true.
 cmd_vel_timeout_s: 0.5        # s without cmd_vel -> auto-hover, like the driver; 0 = never. Default 0.5.
 
+# --- lockstep: the simulator waits for the pipeline (reproducible figures on a loaded machine) --
+lockstep:
+  enabled: false              # true: after publishing a bottom camera frame, sim time stands still until
+                              # every topic below that has a publisher (and has carried a frame before)
+                              # carries a header stamp at or after that frame's: the frame is done. The
+                              # sim's own video latency and frame drops stay as configured. false = real
+                              # time: a slow pipeline drops frames (counted in run_summary.json). Default false.
+  topics: "visual_map/frame_features visual_map/frame_done localizer/result"
+                              # space-separated topics whose messages start with a std_msgs/Header: the
+                              # feature extractor's output, the mapper's per-frame ack, the localizer's
+                              # result (topics with no publisher, e.g. localization:=false, are skipped).
+  timeout_s: 2.0              # s of WALL time to wait for a frame; then it is counted late (diagnostics
+                              # key frames_late, run_summary.json's pipeline section) and the sim goes on. Default 2.
+
 # --- drone configuration (ardrone_autonomy names and units) ------------------------------------
 euler_angle_max: 0.52         # rad, maximum tilt (control:euler_angle_max); the largest value the drone
                               # accepts (docs/PROTOCOL.md), the paper's 30 deg; the SDK's own default is

@@ -18,6 +18,8 @@
   <arg name="flight_file" default="$(dirname)/../config/flights/$(arg flight).yaml" doc="or any flight YAML"/>
   <arg name="rounds" default="1" doc="rounds of a waypoint flight"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second; the closed loop needs the autopilot to keep up (4 is safe on 2 cores, 8 works on an idle machine; 0 = as fast as possible is too fast: the autopilot sees its pose go silent and lands)"/>
+  <arg name="lockstep" default="false"
+       doc="true: the simulator's clock waits after each bottom frame until the feature extractor, the mapper and the localizer are done with it (config/sim.yaml lockstep: reproducible figures on a loaded machine, frames not done within its wall-time timeout counted late); false: real time at `speed`"/>
   <arg name="emulate_protocol" default="false"
        doc="true: ardrone_emulator's protocol emulator + the real ardrone_driver_node instead of ardrone_sim_node (wall clock: speed is ignored)"/>
   <arg name="results" default="$(env PWD)/results/sim" doc="output directory"/>
@@ -48,9 +50,10 @@
   <!-- base_link height above the floor when landed: half the drone's 0.115 m (config/sim.yaml). -->
   <arg name="start_base_height" default="0.0575"/>
   <!-- Wall-clock limit of the whole run: 3 min plus twice the flight's nominal 75 s per round
-       (the simulator's "as fast as possible", speed <= 0, and the emulator are counted as real time). -->
+       (the simulator's "as fast as possible", speed <= 0, and the emulator are counted as real time);
+       three times that in lockstep, whose waits for the pipeline stretch the wall time. -->
   <arg name="timeout_s"
-       default="$(eval 180.0 + 150.0 * int(arg('rounds')) / (float(arg('speed')) if float(arg('speed')) > 0.0 and not arg('emulate_protocol') else 1.0))"/>
+       default="$(eval (180.0 + 150.0 * int(arg('rounds')) / (float(arg('speed')) if float(arg('speed')) > 0.0 and not arg('emulate_protocol') else 1.0)) * (3.0 if arg('lockstep') else 1.0))"/>
 
   <param name="use_sim_time" value="$(eval not arg('emulate_protocol'))"/>
 
@@ -63,6 +66,7 @@
   <include unless="$(arg emulate_protocol)" file="$(dirname)/include/sim_simulator.launch">
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="speed" value="$(arg speed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>

@@ -5,6 +5,7 @@
 <launch>
   <arg name="world_file" doc="world YAML (config/worlds/*.yaml)"/>
   <arg name="speed" default="1.0" doc="simulated seconds per wall-clock second"/>
+  <arg name="lockstep" default="false" doc="sim time waits for the pipeline after each bottom frame (config/sim.yaml lockstep)"/>
   <arg name="start_x" default="0.0" doc="take-off position in map, m"/>
   <arg name="start_y" default="0.0"/>
   <arg name="start_yaw" default="0.0" doc="take-off heading, rad"/>
@@ -16,6 +17,7 @@
     <param name="config_dir" value="$(dirname)/../../config"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="speed" type="double" value="$(arg speed)"/>
+    <param name="lockstep/enabled" type="bool" value="$(arg lockstep)"/>
     <param name="initial_pose/x" type="double" value="$(arg start_x)"/>
     <param name="initial_pose/y" type="double" value="$(arg start_y)"/>
     <param name="initial_pose/yaw" type="double" value="$(arg start_yaw)"/>

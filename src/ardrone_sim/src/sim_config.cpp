@@ -82,6 +82,9 @@ void declareSimConfig(ardrone_common::ParamSchema& s, SimConfig& c)
   s.add("ground_truth_rate_hz", n.ground_truth_rate_hz).unit("Hz");
   s.add("publish_ground_truth_tf", n.publish_ground_truth_tf);
   s.add("cmd_vel_timeout_s", n.cmd_vel_timeout_s).unit("s").doc("0 = never hover on silence");
+  s.add("lockstep.enabled", n.lockstep).doc("sim time waits for the pipeline after each bottom frame");
+  s.add("lockstep.topics", n.lockstep_topics).doc("space-separated topics whose header stamps say a frame is done");
+  s.add("lockstep.timeout_s", n.lockstep_timeout_s).unit("s").doc("wall seconds before a frame is counted late");
 
   s.add("drone_model", sim.sensors.drone_model).doc("1 or 2");
   s.add("seed", sim.seed);
@@ -143,6 +146,7 @@ void NodeParams::validate() const
     ardrone_common::requireRange("navdata_rate_hz", navdata_rate_hz, 1.0, 200.0, "Hz");
     ardrone_common::requireRange("ground_truth_rate_hz", ground_truth_rate_hz, 1.0, 200.0, "Hz");
     ardrone_common::requireNonNegative("cmd_vel_timeout_s", cmd_vel_timeout_s);
+    ardrone_common::requireRange("lockstep.timeout_s", lockstep_timeout_s, 0.01, 600.0, "s");
   }
   catch (const std::invalid_argument& e)
   {

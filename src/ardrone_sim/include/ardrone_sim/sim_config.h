@@ -29,6 +29,12 @@ struct NodeParams
   double ground_truth_rate_hz = 200.0;
   bool publish_ground_truth_tf = true;  // tf map -> ground_truth
   double cmd_vel_timeout_s = 0.5;       // no cmd_vel for this long -> hover (0: never)
+  // Lockstep: after publishing a bottom camera frame, sim time stands still until every topic of
+  // lockstep_topics that has a publisher carried a header stamp at or after that frame's stamp
+  // (the frame is done), or until lockstep_timeout_s of wall time (the frame is counted late).
+  bool lockstep = false;
+  std::string lockstep_topics = "visual_map/frame_features visual_map/frame_done localizer/result";
+  double lockstep_timeout_s = 2.0;  // wall seconds
 
   void validate() const;
   // `path` made absolute with config_dir; throws std::invalid_argument if it is relative and

@@ -1,7 +1,9 @@
 #include "ardrone_sim/ros/sim_node.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -72,6 +74,10 @@ SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   services_.push_back(nh_.advertiseService("ardrone/setcamchannel", &SimNode::setCamChannelCallback, this));
   services_.push_back(nh_.advertiseService("ardrone/flattrim", &SimNode::flatTrimCallback, this));
   publishStaticTransforms();
+  if (p.lockstep)
+  {
+    setupLockstep();
+  }
   updater_.setHardwareID("ardrone_sim");
   updater_.add("ardrone_sim: simulation", this, &SimNode::reportSimulation);
 
@@ -81,7 +87,135 @@ SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
                                        << " px floor, " << world->obstacles.size() << " boxes), seed "
                                        << config_.sim.seed << ", speed " << p.speed << ", noise "
                                        << (config_.sim.noise.enabled ? "on" : "off") << ", video channel "
-                                       << sim_->videoChannel());
+                                       << sim_->videoChannel() << (p.lockstep ? ", lockstep" : ""));
+}
+
+void SimNode::setupLockstep()
+{
+  std::istringstream topics(config_.node.lockstep_topics);
+  std::string topic;
+  std::vector<std::string> names;
+  while (topics >> topic)
+  {
+    names.push_back(topic);
+  }
+  if (names.empty())
+  {
+    ROS_WARN_NAMED("lockstep", "ardrone_sim: lockstep on but lockstep/topics is empty: nothing to wait for");
+  }
+  acks_.resize(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    acks_[i].topic = names[i];
+    ros::SubscribeOptions ops;
+    ops.template initByFullCallbackType<const ros::MessageEvent<StampOnly const>&>(
+        names[i], 50, [this, i](const ros::MessageEvent<StampOnly const>& event) { ackCallback(i, event); });
+    ops.transport_hints = ros::TransportHints().tcpNoDelay();
+    acks_[i].subscriber = nh_.subscribe(ops);
+  }
+  ROS_INFO_STREAM_NAMED("lockstep", "ardrone_sim: lockstep: after each bottom frame, sim time waits (at most "
+                                        << config_.node.lockstep_timeout_s << " s wall) for "
+                                        << config_.node.lockstep_topics);
+}
+
+void SimNode::ackCallback(std::size_t index, const ros::MessageEvent<StampOnly const>& event)
+{
+  std::lock_guard<std::mutex> lock(ack_mutex_);
+  AckTopic& a = acks_[index];
+  if (!a.checked)
+  {
+    // The first message tells the type: only messages starting with a std_msgs/Header ack a frame.
+    a.checked = true;
+    const ros::M_string& header = event.getConnectionHeader();
+    const auto type_it = header.find("type");
+    const auto def_it = header.find("message_definition");
+    const std::string type = type_it == header.end() ? std::string() : type_it->second;
+    std::string first;
+    if (def_it != header.end())
+    {
+      std::istringstream lines(def_it->second);
+      std::string line;
+      while (std::getline(lines, line))
+      {
+        const std::size_t start = line.find_first_not_of(" \t");
+        // The first field: not a comment, not a constant (constants are not serialized).
+        if (start != std::string::npos && line[start] != '#' && line.find('=') == std::string::npos)
+        {
+          first = line.substr(start);
+          break;
+        }
+      }
+    }
+    a.usable = type == "std_msgs/Header" || first.rfind("Header ", 0) == 0 || first.rfind("std_msgs/Header ", 0) == 0;
+    if (!a.usable)
+    {
+      ROS_ERROR_NAMED("lockstep",
+                      "ardrone_sim: lockstep topic %s is a %s, which does not start with a std_msgs/Header: "
+                      "ignored",
+                      a.topic.c_str(), type.c_str());
+    }
+  }
+  const StampOnly& m = *event.getConstMessage();
+  if (!a.usable || !m.complete)
+  {
+    return;
+  }
+  if (m.stamp > a.last_stamp)
+  {
+    a.last_stamp = m.stamp;
+  }
+  ack_cv_.notify_all();
+}
+
+bool SimNode::waitForPipeline(const ros::Time& stamp)
+{
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const Clock::time_point deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(config_.node.lockstep_timeout_s));
+  std::unique_lock<std::mutex> lock(ack_mutex_);
+  // A topic is waited for once it has a publisher and has acknowledged a frame: frames published
+  // before a node is up are not its to finish.
+  auto behind = [&]()
+  {
+    std::string names;
+    for (const AckTopic& a : acks_)
+    {
+      if (a.usable && !a.last_stamp.isZero() && a.last_stamp < stamp && a.subscriber.getNumPublishers() > 0)
+      {
+        names += (names.empty() ? "" : ", ") + a.topic;
+      }
+    }
+    return names;
+  };
+  std::string waiting = behind();
+  bool on_time = true;
+  while (!waiting.empty() && ros::ok())
+  {
+    const Clock::time_point now = Clock::now();
+    if (now >= deadline)
+    {
+      on_time = false;
+      break;
+    }
+    // Woken by every ack; the periodic wake-up notices publishers that went away.
+    ack_cv_.wait_until(lock, std::min(deadline, now + std::chrono::milliseconds(50)));
+    waiting = behind();
+  }
+  const double waited = std::chrono::duration<double>(Clock::now() - start).count();
+  ++lockstep_frames_;
+  lockstep_wait_s_ += waited;
+  lockstep_wait_max_s_ = std::max(lockstep_wait_max_s_, waited);
+  if (!on_time)
+  {
+    ++lockstep_late_;
+    ROS_WARN_THROTTLE_NAMED(5.0, "lockstep",
+                            "ardrone_sim: lockstep: frame %.3f not done after %.2f s wall (%s behind): counted late, "
+                            "going on (%lu late so far)",
+                            stamp.toSec(), config_.node.lockstep_timeout_s, waiting.c_str(),
+                            static_cast<unsigned long>(lockstep_late_));  // NOLINT
+  }
+  return on_time;
 }
 
 void SimNode::publishStaticTransforms()
@@ -238,6 +372,11 @@ void SimNode::stepOnce()
     sensor_msgs::ImagePtr image = toImageMsg(f, frame_id);
     sensor_msgs::CameraInfoPtr info = toCameraInfoMsg(sim_->camera(f.camera), image->header.stamp, frame_id);
     (bottom ? bottom_pub_ : front_pub_).publish(image, info);
+    if (bottom && config_.node.lockstep)
+    {
+      frame_pending_ = true;
+      pending_frame_stamp_ = std::max(pending_frame_stamp_, image->header.stamp);
+    }
   }
   updater_.update();
 }
@@ -285,6 +424,17 @@ void SimNode::reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("cmd_vel refused (NaN/inf)", commands_refused_);
   stat.add("cmd_vel clamped", commands_clamped_);
   stat.add("cmd_vel timeouts (hover)", command_timeouts_);
+  stat.add("lockstep", config_.node.lockstep);
+  if (config_.node.lockstep)
+  {
+    std::lock_guard<std::mutex> ack_lock(ack_mutex_);
+    stat.add("lockstep frames waited for", lockstep_frames_);
+    stat.add("lockstep mean wait (wall ms)", lockstep_frames_ ? 1e3 * lockstep_wait_s_ / lockstep_frames_ : 0.0);
+    stat.add("lockstep max wait (wall ms)", 1e3 * lockstep_wait_max_s_);
+    // The pipeline's common keys (ardrone_tools' run_supervisor puts them in run_summary.json):
+    // frames the pipeline did not finish within lockstep/timeout_s.
+    stat.add("frames_late", lockstep_late_);
+  }
 }
 
 void SimNode::run()
@@ -298,6 +448,15 @@ void SimNode::run()
   while (ros::ok())
   {
     stepOnce();
+    if (frame_pending_)
+    {
+      // Lockstep: sim time stands still until the pipeline has finished the frame; the pacing
+      // then restarts from here (no burst to make up for the pause).
+      frame_pending_ = false;
+      waitForPipeline(pending_frame_stamp_);
+      wall_ref = Clock::now();
+      sim_ref = sim_->time();
+    }
     if (speed <= 0.0)
     {
       continue;

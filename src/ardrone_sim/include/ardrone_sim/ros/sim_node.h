@@ -1,9 +1,11 @@
 #ifndef ARDRONE_SIM_ROS_SIM_NODE_H
 #define ARDRONE_SIM_ROS_SIM_NODE_H
 
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include <ardrone_msgs/CamSelect.h>
@@ -16,6 +18,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include "ardrone_sim/ros/stamp_only.h"
 #include "ardrone_sim/sim_config.h"
 #include "ardrone_sim/simulator.h"
 
@@ -28,6 +31,13 @@ namespace ardrone_sim
 // sensor mounts; takes cmd_vel (ardrone_autonomy semantics, timeout -> hover), takeoff, land,
 // reset, and serves togglecam, setcamchannel, flattrim. /diagnostics: the real-time factor reached
 // against `speed`, flight state, battery, and the counts of cmd_vel refused, clamped and timed out.
+//
+// Lockstep (lockstep/enabled): after publishing a bottom camera frame the node stops stepping (sim
+// time stands still) until every lockstep topic with a publisher has carried a message whose
+// header stamp is at or after that frame's stamp, the pipeline's "frame done" (by default the
+// feature extractor's /visual_map/frame_features, the mapper's /visual_map/frame_done and the
+// localizer's /localizer/result). After lockstep/timeout_s of wall time it goes on and counts the
+// frame late (diagnostics key frames_late, which run_summary.json's pipeline section collects).
 class SimNode
 {
 public:
@@ -55,6 +65,12 @@ private:
   void stepOnce();
   void publishStaticTransforms();
   void reportSimulation(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  // Lockstep: subscribe the acknowledging topics; record one's stamp; wait for frame `stamp`.
+  void setupLockstep();
+  void ackCallback(std::size_t index, const ros::MessageEvent<StampOnly const>& event);
+  // Blocks until `stamp` is acknowledged by every connected ack topic or the timeout; returns
+  // false on a timeout (the frame is late).
+  bool waitForPipeline(const ros::Time& stamp);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -95,6 +111,25 @@ private:
   // Real-time factor over the last report: sim and wall seconds at the previous one.
   double report_sim_s_ = -1.0;
   double report_wall_s_ = 0.0;
+
+  // Lockstep state (guarded by ack_mutex_, not mutex_: the wait must not block the callbacks).
+  struct AckTopic
+  {
+    std::string topic;
+    ros::Subscriber subscriber;
+    ros::Time last_stamp;
+    bool checked = false;  // its message type was checked to start with a std_msgs/Header
+    bool usable = true;    // false: no header, ignored
+  };
+  std::mutex ack_mutex_;
+  std::condition_variable ack_cv_;
+  std::vector<AckTopic> acks_;
+  ros::Time pending_frame_stamp_;  // the latest bottom frame published, waited for after the step
+  bool frame_pending_ = false;
+  std::uint64_t lockstep_frames_ = 0;  // frames waited for
+  std::uint64_t lockstep_late_ = 0;    // frames whose wait timed out
+  double lockstep_wait_s_ = 0.0;       // wall seconds spent waiting, in total
+  double lockstep_wait_max_s_ = 0.0;
 };
 
 }  // namespace ardrone_sim
