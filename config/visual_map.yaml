@@ -21,7 +21,8 @@ mapper:
                                  # a frame name (e.g. the simulator's ground_truth) = that frame's pose times the
                                  # static mount base_frame -> sensor: maps on another pose source. Default "".
   base_frame: base_link          # frame the sensor mounts are given in (used with pose_frame). Default base_link.
-  tf_timeout_s: 0.2              # s (0..2), how long to wait for the pose at a message's stamp. Default 0.2.
+  tf_timeout_s: 0.2              # s (0..2) of wall time, how long to wait for the pose at a message's stamp (wall time:
+                                 # a paused simulated clock, the simulator's lockstep, must not stall it). Default 0.2.
   publish_period_s: 1.0          # s (> 0), period of the display topics and diagnostics. Default 1.0.
   snapshot_period_s: 5.0         # s (> 0), latched full /visual_map/feature_cells_snapshot at most this often. Default 5.0.
   texture_image_max_px: 2048     # px (64..16384), /visual_map/texture is downscaled to this longest edge. Default 2048.

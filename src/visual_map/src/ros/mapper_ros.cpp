@@ -38,6 +38,33 @@ void addTime(double ms, double* sum, double* max)
   *max = std::max(*max, ms);
 }
 
+// tf2_ros::Buffer's timed lookup sleeps in ROS time: against a paused simulated clock (the
+// simulator's lockstep, which waits for this node) it would not return before the clock moves
+// again. This one waits at most timeout_s of wall time; a stamp older than the buffer fails at once.
+geometry_msgs::TransformStamped lookupWaitingWall(const tf2_ros::Buffer& buffer, const std::string& target,
+                                                  const std::string& source, const ros::Time& stamp, double timeout_s)
+{
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (true)
+  {
+    try
+    {
+      return buffer.lookupTransform(target, source, stamp);
+    }
+    catch (const tf2::ExtrapolationException& e)
+    {
+      if (std::string(e.what()).find("past") != std::string::npos || ros::WallTime::now() >= deadline || !ros::ok())
+        throw;
+    }
+    catch (const tf2::TransformException&)
+    {
+      if (ros::WallTime::now() >= deadline || !ros::ok())
+        throw;
+    }
+    ros::WallDuration(0.001).sleep();
+  }
+}
+
 // octomap_server's height colouring: hue along the normalised height.
 std_msgs::ColorRGBA heightColor(double h01)
 {
@@ -153,6 +180,7 @@ MapperRos::MapperRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   snapshot_pub_ = nh_.advertise<ardrone_msgs::FeatureCells>("visual_map/feature_cells_snapshot", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visual_map/elevation_markers", 1, true);
   elevation_cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("visual_map/elevation_cloud", 1, true);
+  frame_done_pub_ = nh_.advertise<std_msgs::Header>("visual_map/frame_done", 20);
 
   info_sub_ = nh_.subscribe("ardrone/bottom/camera_info", 5, &MapperRos::onCameraInfo, this);
   image_sub_ = nh_.subscribe("ardrone/bottom/image_raw", 10, &MapperRos::onImage, this);
@@ -196,7 +224,7 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
     if (params_.pose_frame.empty())
     {
       const geometry_msgs::TransformStamped t =
-          tf_buffer_.lookupTransform(params_.map_frame, frame, stamp, ros::Duration(params_.tf_timeout_s));
+          lookupWaitingWall(tf_buffer_, params_.map_frame, frame, stamp, params_.tf_timeout_s);
       *T = ros_conversions::toIsometry(t.transform);
     }
     else
@@ -204,9 +232,9 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
       // Another pose source for the same drone (the simulator's truth): its pose at the stamp, and
       // the sensor's static mount.
       const geometry_msgs::TransformStamped body =
-          tf_buffer_.lookupTransform(params_.map_frame, params_.pose_frame, stamp, ros::Duration(params_.tf_timeout_s));
+          lookupWaitingWall(tf_buffer_, params_.map_frame, params_.pose_frame, stamp, params_.tf_timeout_s);
       const geometry_msgs::TransformStamped mount =
-          tf_buffer_.lookupTransform(params_.base_frame, frame, ros::Time(0), ros::Duration(params_.tf_timeout_s));
+          lookupWaitingWall(tf_buffer_, params_.base_frame, frame, ros::Time(0), params_.tf_timeout_s);
       *T = ros_conversions::toIsometry(body.transform) * ros_conversions::toIsometry(mount.transform);
     }
   }
@@ -222,7 +250,10 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
     catch (const tf2::TransformException&)
     {
     }
-    *reason = old ? "no_pose_too_old" : "no_pose_too_new";
+    // Older than any pose this node ever got (the pose source had not started yet at the stamp,
+    // e.g. the first camera frames of a run): not late, there was never a pose to forget.
+    const bool before_start = first_pose_stamp_.isZero() || stamp < first_pose_stamp_;
+    *reason = old ? (before_start ? "no_pose_yet" : "no_pose_too_old") : "no_pose_too_new";
     ROS_WARN_THROTTLE_NAMED(5.0, kLogger, "no pose of %s at %.3f: %s", frame.c_str(), stamp.toSec(), e.what());
     return false;
   }
@@ -237,6 +268,8 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
     *reason = "invalid_pose";
     return false;
   }
+  if (first_pose_stamp_.isZero() || stamp < first_pose_stamp_)
+    first_pose_stamp_ = stamp;
   return true;
 }
 
@@ -322,6 +355,17 @@ void MapperRos::onImage(const sensor_msgs::ImageConstPtr& msg)
 void MapperRos::onFeatures(const ardrone_msgs::FrameFeaturesConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(mutex_);
+  // Whatever happens to the frame, /visual_map/frame_done carries its header once the mapper is
+  // through with it (and its cells are out): the simulator's lockstep waits for it.
+  struct FrameDone
+  {
+    const ros::Publisher& pub;
+    const std_msgs::Header& header;
+    ~FrameDone()
+    {
+      pub.publish(header);
+    }
+  } done{frame_done_pub_, msg->header};
   track(&feature_counts_, msg->header.seq);
   if (!mapping_)
     return;

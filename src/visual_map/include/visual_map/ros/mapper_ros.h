@@ -17,6 +17,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -63,7 +64,7 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   // Pose of `frame` in the map frame at `stamp`; false with the skip reason (no_pose_too_old,
-  // no_pose_too_new, no_pose, invalid_pose) otherwise.
+  // no_pose_yet, no_pose_too_new, no_pose, invalid_pose) otherwise.
   bool poseAt(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* T, std::string* reason);
   bool cameraFor(int width, int height, std::string* reason);
   void publishSnapshot();
@@ -90,9 +91,10 @@ private:
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber info_sub_, image_sub_, features_sub_, sonar_sub_;
   ros::Publisher texture_pub_, texture_cloud_pub_, features_cloud_pub_, cells_pub_, snapshot_pub_, markers_pub_,
-      elevation_cloud_pub_;
+      elevation_cloud_pub_, frame_done_pub_;
   ros::ServiceServer set_mapping_srv_, save_srv_, load_srv_;
   ros::Timer publish_timer_;
+  ros::Time first_pose_stamp_;  // the oldest stamp a pose was found for (zero: none yet)
   diagnostic_updater::Updater updater_;
 
   Counters texture_counts_, feature_counts_, sonar_counts_;
