@@ -93,7 +93,8 @@ reloc_index_min_age_s: 2.0
 # Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.
 map_frame: map
 base_frame: base_link
-# Wait this long for the EKF's tf map -> base_link at a frame's stamp (s). Default: 0.1.
+# Wait this long (wall time: a paused simulated clock, the simulator's lockstep, must not stall it) for the
+# EKF's tf map -> base_link at a frame's stamp (s). Default: 0.1.
 tf_timeout_s: 0.1
 # The EKF's odometry, for the covariance that sizes the window. Default: /ardrone_ekf/odometry.
 odometry_topic: /ardrone_ekf/odometry
