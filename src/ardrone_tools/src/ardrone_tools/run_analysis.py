@@ -19,6 +19,18 @@ def rms(values):
     return math.sqrt(sum(v * v for v in values) / len(values)) if values else float("nan")
 
 
+def mean(values):
+    return sum(values) / len(values) if values else float("nan")
+
+
+def median(values):
+    if not values:
+        return float("nan")
+    s = sorted(values)
+    n = len(s)
+    return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
+
+
 class Run(object):
     """The series of one run: truth, EKF estimates, autopilot status, localizer results."""
 
@@ -27,6 +39,7 @@ class Run(object):
         self.estimates = []  # (t, x, y, z)
         self.status = []  # (t, k, m)
         self.results = []  # (t, success, relocalized, lost)
+        self.fixes = []  # (t, x, y): the localizer's fixes (/localizer/pose)
 
     def truth_at(self, t, max_gap_s=0.1):
         """Ground truth (x, y, z) interpolated at t, or None."""
@@ -44,6 +57,16 @@ class Run(object):
                     ends.append(t)
                     break
         return [-math.inf] + ends + [math.inf]
+
+    def fix_errors(self, min_altitude=0.3):
+        """[(t, ex, ey)] of the localizer's fixes against the truth at their stamps, above min_altitude."""
+        out = []
+        for t, x, y in self.fixes:
+            tr = self.truth_at(t)
+            if tr is None or tr[2] < min_altitude:
+                continue
+            out.append((t, x - tr[0], y - tr[1]))
+        return out
 
     def errors(self, min_altitude=0.3):
         """[(t, ex, ey, ez)] of the EKF against the truth, above min_altitude."""
@@ -63,7 +86,8 @@ def read_run(bag_path):
     run = Run()
     with rosbag.Bag(bag_path) as bag:
         for topic, msg, t in bag.read_messages(topics=["/ground_truth/odometry", "/ardrone_ekf/odometry",
-                                                       "/autopilot/status", "/localizer/result"]):
+                                                       "/autopilot/status", "/localizer/result",
+                                                       "/localizer/pose"]):
             if topic == "/ground_truth/odometry":
                 st = msg.header.stamp.to_sec()
                 if run.truth_t and st <= run.truth_t[-1]:
@@ -78,6 +102,9 @@ def read_run(bag_path):
                 m = TARGET.search(msg.data)
                 if m:
                     run.status.append((t.to_sec(), int(m.group(1)), int(m.group(2))))
+            elif topic == "/localizer/pose":
+                p = msg.pose.pose.position
+                run.fixes.append((msg.header.stamp.to_sec(), p.x, p.y))
             else:
                 run.results.append((msg.header.stamp.to_sec(), bool(msg.success), bool(msg.relocalized),
                                     bool(msg.lost)))
@@ -87,13 +114,21 @@ def read_run(bag_path):
 
 
 def round_figures(run, rounds, min_altitude=0.3):
-    """Per round: RMS / max horizontal error, RMS of x, y, z, frames and the localized fraction."""
+    """Per round: RMS / max horizontal error, RMS of x, y, z, frames and the localized fraction, and the
+    localizer's fixes against the truth (fix_rms_xy_m, fix_median_xy_m, fix_mean_x_m / _y_m: their bias;
+    NaN without fixes)."""
     bounds = run.round_bounds(rounds)
 
     def round_of(t):
         return min(rounds - 1, max(0, bisect.bisect_right(bounds, t) - 1))
 
-    per = [{"ex": [], "ey": [], "ez": [], "exy": [], "fixes": 0, "frames": 0} for _ in range(rounds)]
+    per = [{"ex": [], "ey": [], "ez": [], "exy": [], "fixes": 0, "frames": 0, "fx": [], "fy": [], "fxy": []}
+           for _ in range(rounds)]
+    for t, ex, ey in run.fix_errors(min_altitude):
+        r = per[round_of(t)]
+        r["fx"].append(ex)
+        r["fy"].append(ey)
+        r["fxy"].append(math.hypot(ex, ey))
     for t, ex, ey, ez in run.errors(min_altitude):
         r = per[round_of(t)]
         r["ex"].append(ex)
@@ -116,6 +151,10 @@ def round_figures(run, rounds, min_altitude=0.3):
             "rms_z_m": rms(r["ez"]),
             "frames": r["frames"],
             "localized_fraction": r["fixes"] / float(r["frames"]) if r["frames"] else 0.0,
+            "fix_rms_xy_m": rms(r["fxy"]),
+            "fix_median_xy_m": median(r["fxy"]),
+            "fix_mean_x_m": mean(r["fx"]),
+            "fix_mean_y_m": mean(r["fy"]),
         })
     return figures
 

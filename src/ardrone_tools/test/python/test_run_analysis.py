@@ -36,6 +36,18 @@ def test_round_figures_split_by_the_autopilot_status():
     assert math.isnan(run_analysis.round_figures(run_analysis.Run(), 1)[0]["rms_xy_m"])
 
 
+def test_fix_errors_against_the_truth_per_round():
+    run = synthetic_run()
+    # Fixes 2 cm off in x in round 1, 3 cm off in y in round 2, and one below the altitude limit.
+    run.fixes = [(1.0, 0.1 + 0.02, 0.0), (2.0, 0.2 + 0.02, 0.0), (12.0, 1.2, 0.03), (13.0, 1.3, 0.03)]
+    figures = run_analysis.round_figures(run, 2)
+    assert figures[0]["fix_median_xy_m"] == pytest.approx(0.02, abs=1e-6)
+    assert figures[0]["fix_mean_x_m"] == pytest.approx(0.02, abs=1e-6)
+    assert figures[1]["fix_rms_xy_m"] == pytest.approx(0.03, abs=1e-6)
+    assert figures[1]["fix_mean_y_m"] == pytest.approx(0.03, abs=1e-6)
+    assert math.isnan(run_analysis.round_figures(synthetic_run(), 2)[0]["fix_rms_xy_m"])
+
+
 def test_pipeline_verdict_refuses_dropped_late_and_unknown():
     clean = pipeline_section({"a": {"frames_dropped": 0, "frames_late": 0}, "b": {"frames_dropped": 0}})
     assert clean["clean"] and run_analysis.pipeline_verdict(clean)[0]
