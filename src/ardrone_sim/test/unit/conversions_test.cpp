@@ -6,9 +6,13 @@
 #include <string>
 #include <vector>
 
+#include <ardrone_msgs/FrameFeatures.h>
 #include <gtest/gtest.h>
+#include <ros/serialization.h>
+#include <std_msgs/Header.h>
 
 #include "ardrone_sim/ros/conversions.h"
+#include "ardrone_sim/ros/stamp_only.h"
 #include "ardrone_sim/sim_config.h"
 
 namespace ardrone_sim
@@ -159,3 +163,44 @@ TEST(Conversions, TwistFollowsTheHoverRule)
 
 }  // namespace
 }  // namespace ardrone_sim
+
+// Lockstep's generic acknowledgement type reads the leading header of any stamped message.
+template <typename M>
+ardrone_sim::StampOnly readStamp(const M& msg, std::size_t keep_bytes = 0)
+{
+  std::vector<uint8_t> buffer(ros::serialization::serializationLength(msg));
+  ros::serialization::OStream out(buffer.data(), static_cast<uint32_t>(buffer.size()));
+  ros::serialization::serialize(out, msg);
+  if (keep_bytes > 0)
+  {
+    buffer.resize(keep_bytes);
+  }
+  ardrone_sim::StampOnly stamp;
+  ros::serialization::IStream in(buffer.data(), static_cast<uint32_t>(buffer.size()));
+  ros::serialization::deserialize(in, stamp);
+  return stamp;
+}
+
+TEST(Conversions, StampOnlyReadsTheHeaderOfAnyStampedMessage)
+{
+  std_msgs::Header header;
+  header.seq = 7;
+  header.stamp = ros::Time(12, 345000000);
+  header.frame_id = "map";
+  const ardrone_sim::StampOnly a = readStamp(header);
+  EXPECT_TRUE(a.complete);
+  EXPECT_EQ(a.seq, 7u);
+  EXPECT_EQ(a.stamp, ros::Time(12, 345000000));
+
+  ardrone_msgs::FrameFeatures features;
+  features.header.stamp = ros::Time(3, 500);
+  features.image_width = 320;
+  features.x = {1.0f, 2.0f};
+  const ardrone_sim::StampOnly b = readStamp(features);
+  EXPECT_TRUE(b.complete);
+  EXPECT_EQ(b.stamp, ros::Time(3, 500));
+
+  // Shorter than a header's seq and stamp: not a frame's acknowledgement.
+  EXPECT_FALSE(readStamp(header, 8).complete);
+  EXPECT_STREQ(ros::message_traits::md5sum<ardrone_sim::StampOnly>(), "*");
+}
