@@ -97,8 +97,11 @@ class MapperContract(unittest.TestCase):
         # A pose now; frames long before it and long after it have none.
         self.send_pose(rospy.Time.now())
         time.sleep(0.3)
+        # Older than the first pose the mapper ever found: the pose source had not started at that
+        # stamp (a run's first frames), so no_pose_yet, not late (no_pose_too_old).
         self.image_pub.publish(image(rospy.Time.now() - rospy.Duration(100.0), textured()))
-        self.assertTrue(self.wait_for("frames_skipped_no_pose_too_old", 1), self.status)
+        self.assertTrue(self.wait_for("frames_skipped_no_pose_yet", 1), self.status)
+        self.assertEqual(self.counter("frames_skipped_no_pose_too_old"), 0, self.status)
         self.image_pub.publish(image(rospy.Time.now() + rospy.Duration(100.0), textured()))
         self.assertTrue(self.wait_for("frames_skipped_no_pose_too_new", 1), self.status)
         # A NaN pose: tf refuses it, the frame has no pose.
