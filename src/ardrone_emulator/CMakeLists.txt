@@ -79,10 +79,10 @@ install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/emulator.yaml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config
 )
 #catkin_lint: ignore_once external_file
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_bottom_emulated.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_front_emulated.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone1_bottom_emulated.yaml
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone1_bottom_emulated.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone1_front_emulated.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_bottom_emulated.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../config/camera_info/ardrone2_front_emulated.yaml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config/camera_info
 )
 
