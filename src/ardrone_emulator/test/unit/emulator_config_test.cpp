@@ -103,7 +103,7 @@ TEST(EmulatorConfig, ShippedArdrone1CalibrationsDescribeTheSimulatedCameras)
     const visual_map::CameraIntrinsics camera = ardrone_sim::resolveCamera(cam.id, 1, cam.setup).intrinsics();
     EXPECT_EQ(camera.width_px, cam.width);
     const visual_map::CameraIntrinsics shipped =
-        ardrone_sim::loadCameraCalibration(std::string(kPackageConfigDir) + "/" + cam.file);
+        ardrone_sim::loadCameraCalibration(std::string(kConfigDir) + "/camera_info/" + cam.file);
     EXPECT_EQ(compareIntrinsics(shipped, camera, 1e-3), "") << cam.file << "; regenerate with:\n"
                                                             << cameraInfoYaml(camera, "ardrone_x");
   }
