@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(ardrone_common)
 
-set(COMMON_CATKIN_DEPS roscpp xmlrpcpp)
+set(COMMON_CATKIN_DEPS geometry_msgs roscpp tf2 tf2_ros xmlrpcpp)
 find_package(catkin REQUIRED COMPONENTS ${COMMON_CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -34,6 +34,7 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${ARDRONE_WARNINGS})
 # ROS layer: rosparam (XmlRpc) -> YAML, and the reader that applies a schema to a node's namespace.
 add_library(${PROJECT_NAME}_ros
   src/ros/param_reader.cpp
+  src/ros/tf_wait.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})

@@ -15,7 +15,10 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
   <depend>roscpp</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>xmlrpcpp</depend>
   <depend>yaml-cpp</depend>
 

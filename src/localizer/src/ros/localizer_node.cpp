@@ -14,6 +14,7 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <opencv2/imgproc.hpp>
 
+#include "ardrone_common/ros/tf_wait.h"
 #include "localizer/ros/conversions.h"
 
 namespace localizer
@@ -24,37 +25,6 @@ constexpr double kLogPeriodS = 2.0;
 constexpr std::size_t kImageCache = 8;
 constexpr double kCovarianceHistoryS = 3.0;
 
-// tf2_ros::Buffer's timed lookup sleeps in ROS time: against a paused simulated clock (the
-// simulator's lockstep, which waits for this node's result) it would not return before the clock
-// moves again. This one waits at most timeout_s of wall time; a stamp older than the buffer fails
-// at once.
-geometry_msgs::TransformStamped lookupWaitingWall(const tf2_ros::Buffer& buffer, const std::string& target,
-                                                  const std::string& source, const ros::Time& stamp, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (true)
-  {
-    try
-    {
-      return buffer.lookupTransform(target, source, stamp);
-    }
-    catch (const tf2::ExtrapolationException& e)
-    {
-      if (std::string(e.what()).find("past") != std::string::npos || ros::WallTime::now() >= deadline || !ros::ok())
-      {
-        throw;
-      }
-    }
-    catch (const tf2::TransformException&)
-    {
-      if (ros::WallTime::now() >= deadline || !ros::ok())
-      {
-        throw;
-      }
-    }
-    ros::WallDuration(0.001).sleep();
-  }
-}
 }  // namespace
 
 LocalizerNode::LocalizerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -204,8 +174,8 @@ bool LocalizerNode::estimateAt(const ros::Time& stamp, PoseEstimate* estimate, s
   geometry_msgs::TransformStamped tf;
   try
   {
-    tf = lookupWaitingWall(tf_buffer_, config_.node.map_frame, config_.node.base_frame, stamp,
-                           config_.node.tf_timeout_s);
+    tf = ardrone_common::lookupWaitingWall(tf_buffer_, config_.node.map_frame, config_.node.base_frame, stamp,
+                                           config_.node.tf_timeout_s);
   }
   catch (const tf2::TransformException& e)
   {

@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ardrone_common/ros/param_reader.h"
+#include "ardrone_common/ros/tf_wait.h"
 #include "visual_map/map_io.h"
 #include "visual_map/ros/conversions.h"
 
@@ -36,33 +37,6 @@ void addTime(double ms, double* sum, double* max)
 {
   *sum += ms;
   *max = std::max(*max, ms);
-}
-
-// tf2_ros::Buffer's timed lookup sleeps in ROS time: against a paused simulated clock (the
-// simulator's lockstep, which waits for this node) it would not return before the clock moves
-// again. This one waits at most timeout_s of wall time; a stamp older than the buffer fails at once.
-geometry_msgs::TransformStamped lookupWaitingWall(const tf2_ros::Buffer& buffer, const std::string& target,
-                                                  const std::string& source, const ros::Time& stamp, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (true)
-  {
-    try
-    {
-      return buffer.lookupTransform(target, source, stamp);
-    }
-    catch (const tf2::ExtrapolationException& e)
-    {
-      if (std::string(e.what()).find("past") != std::string::npos || ros::WallTime::now() >= deadline || !ros::ok())
-        throw;
-    }
-    catch (const tf2::TransformException&)
-    {
-      if (ros::WallTime::now() >= deadline || !ros::ok())
-        throw;
-    }
-    ros::WallDuration(0.001).sleep();
-  }
 }
 
 // octomap_server's height colouring: hue along the normalised height.
@@ -224,17 +198,17 @@ bool MapperRos::poseAt(const std::string& frame, const ros::Time& stamp, Eigen::
     if (params_.pose_frame.empty())
     {
       const geometry_msgs::TransformStamped t =
-          lookupWaitingWall(tf_buffer_, params_.map_frame, frame, stamp, params_.tf_timeout_s);
+          ardrone_common::lookupWaitingWall(tf_buffer_, params_.map_frame, frame, stamp, params_.tf_timeout_s);
       *T = ros_conversions::toIsometry(t.transform);
     }
     else
     {
       // Another pose source for the same drone (the simulator's truth): its pose at the stamp, and
       // the sensor's static mount.
-      const geometry_msgs::TransformStamped body =
-          lookupWaitingWall(tf_buffer_, params_.map_frame, params_.pose_frame, stamp, params_.tf_timeout_s);
+      const geometry_msgs::TransformStamped body = ardrone_common::lookupWaitingWall(
+          tf_buffer_, params_.map_frame, params_.pose_frame, stamp, params_.tf_timeout_s);
       const geometry_msgs::TransformStamped mount =
-          lookupWaitingWall(tf_buffer_, params_.base_frame, frame, ros::Time(0), params_.tf_timeout_s);
+          ardrone_common::lookupWaitingWall(tf_buffer_, params_.base_frame, frame, ros::Time(0), params_.tf_timeout_s);
       *T = ros_conversions::toIsometry(body.transform) * ros_conversions::toIsometry(mount.transform);
     }
   }
