@@ -151,13 +151,6 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
   target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
-  # AR.Drone 1.0: the node against a loopback peer (until the emulator speaks 1.0).
-  add_rostest_gtest(driver_model1_rostest test/ros/driver_model1.test test/ros/driver_model1_rostest.cpp)
-  target_link_libraries(driver_model1_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
-  target_include_directories(driver_model1_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_compile_options(driver_model1_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  add_dependencies(driver_model1_rostest ${PROJECT_NAME}_node)
-
   # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
   find_package(ardrone_emulator REQUIRED)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
@@ -173,8 +166,9 @@ if(CATKIN_ENABLE_TESTING)
   # The same in model 1 (an AR.Drone 1.0: UVLC video over UDP, 176x144 bottom images).
   add_rostest(test/emulator/emulator_model1.test DEPENDENCIES ${PROJECT_NAME}_node)
 
-  # The node against the emulator in the test process, with its fault injection.
-  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
+  # The node against the emulator in the test process, with its fault injection; a second node in
+  # model 1 against the emulator as an AR.Drone 1.0.
+  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp test/ros/driver_model1_rostest.cpp)
   target_link_libraries(driver_rostest ${ardrone_emulator_LIBRARIES} ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_rostest SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})

@@ -66,6 +66,11 @@ void Emulator::setNavdataFilter(std::function<bool(std::vector<uint8_t>&)> filte
   navdata_filter_ = std::move(filter);
 }
 
+void Emulator::setVideoFilter(std::function<bool(std::vector<uint8_t>&)> filter)
+{
+  video_filter_ = std::move(filter);
+}
+
 void Emulator::setAtTap(std::function<void(const uint8_t*, size_t, double)> tap)
 {
   at_tap_ = std::move(tap);
@@ -97,6 +102,7 @@ void Emulator::start()
     vp.bind_ip = params_.bind_ip;
     vp.port = static_cast<uint16_t>(params_.video_port);
     uvlc_server_ = std::make_unique<ardrone_protocol::UvlcVideoServer>(vp);
+    uvlc_server_->setFilter(video_filter_);
   }
   else
   {

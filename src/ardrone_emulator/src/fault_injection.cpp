@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace ardrone_emulator
@@ -92,6 +93,55 @@ bool NavdataFaults::sendForeign(const std::vector<uint8_t>& bytes, ForeignSource
 }
 
 NavdataFaults::Counters NavdataFaults::counters() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+VideoFaults::VideoFaults(Emulator* emulator)
+{
+  if (emulator == nullptr || emulator->droneModel() != 1)
+  {
+    throw std::invalid_argument("VideoFaults: needs an emulated AR.Drone 1.0 (drone_model 1: UDP video)");
+  }
+  emulator->setVideoFilter([this](std::vector<uint8_t>& datagram) { return filter(datagram); });
+}
+
+void VideoFaults::replaceEvery(int n, const std::vector<uint8_t>& bytes)
+{
+  if (n < 0)
+  {
+    throw std::invalid_argument("VideoFaults::replaceEvery: n = " + std::to_string(n) + " (must be >= 0)");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  every_ = n;
+  garbage_ = bytes;
+  seen_ = 0;
+}
+
+void VideoFaults::setPaused(bool paused)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  paused_ = paused;
+}
+
+bool VideoFaults::filter(std::vector<uint8_t>& datagram)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (paused_)
+  {
+    ++counters_.paused;
+    return false;
+  }
+  if (every_ > 0 && ++seen_ % static_cast<uint64_t>(every_) == 0)
+  {
+    datagram = garbage_;
+    ++counters_.replaced;
+  }
+  return true;
+}
+
+VideoFaults::Counters VideoFaults::counters() const
 {
   std::lock_guard<std::mutex> lock(mutex_);
   return counters_;

@@ -64,12 +64,20 @@ bool UvlcVideoServer::sendPicture(int channel, const uint8_t* front_rgb, const u
     return false;
   }
   last_ = encoder_.encodeRgb(picture_.data(), width, height, static_cast<size_t>(width) * 3, frame_number);
-  if (!socket_.sendTo(client_, last_.data(), last_.size()))
+  const std::vector<uint8_t>* datagram = &last_;
+  bool lost = false;
+  if (filter_)
+  {
+    filtered_ = last_;
+    lost = !filter_(filtered_);
+    datagram = &filtered_;
+  }
+  if (!lost && !socket_.sendTo(client_, datagram->data(), datagram->size()))
   {
     return false;
   }
   ++sent_;
-  bytes_ += last_.size();
+  bytes_ += datagram->size();
   return true;
 }
 

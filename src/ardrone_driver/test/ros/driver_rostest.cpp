@@ -4,7 +4,9 @@
 // a well-behaved drone never does: navdata pinned to crafted values (so that every conversion is
 // checked against known numbers), a navdata pause, foreign sources, a reboot. The tests run in
 // order (one driver process for all of them): handshake, topics, images, commands, services,
-// foreign sources, link loss and reconnection, drone reboot.
+// foreign sources, link loss and reconnection, drone reboot. The same executable flies the launch's
+// second driver node, model1/ardrone_driver, against an emulated AR.Drone 1.0
+// (driver_model1_rostest.cpp).
 
 #include <ardrone_msgs/CamSelect.h>
 #include <ardrone_msgs/FlightAnim.h>
@@ -36,271 +38,19 @@
 #include <utility>
 #include <vector>
 
-#include "ardrone_emulator/emulator.h"
 #include "ardrone_emulator/fault_injection.h"
 #include "ardrone_protocol/at_commands.h"
 #include "ardrone_protocol/navdata.h"
-#include "ardrone_protocol/net.h"
+#include "emulated_drone.h"
 #include "rostest_helpers.h"
 
 namespace ardrone_driver
 {
 namespace
 {
-// The drone's ports (the .test file passes the same ones to the driver).
-struct PeerConfig
-{
-  uint16_t navdata_port = 47554;
-  uint16_t at_port = 47556;
-  uint16_t video_port = 47555;
-  uint16_t control_port = 47559;
-};
 constexpr double kNavdataLatency = 0.01;
 constexpr double kVideoLatency = 0.02;
 constexpr double kDeg = M_PI / 180.0;
-
-// Received AT command with its arrival time.
-struct SeenCommand
-{
-  ardrone_protocol::AtCommand cmd;
-  double time;
-};
-
-// The emulator with what the tests look at: every AT command on the wire (the emulator's AT tap),
-// the configuration keys written, the send time of each navdata packet, the first video frame.
-class EmulatedDrone
-{
-public:
-  explicit EmulatedDrone(const PeerConfig& config)
-  {
-    ardrone_sim::SimParams sim;
-    sim.noise.enabled = false;
-    auto world = std::make_shared<ardrone_sim::World>(
-        ardrone_sim::loadWorld(std::string(ARDRONE_CONFIG_DIR) + "/worlds/gym.yaml"));
-    ardrone_emulator::EmulatorParams e;
-    e.navdata_port = config.navdata_port;
-    e.at_port = config.at_port;
-    e.video_port = config.video_port;
-    e.control_port = config.control_port;
-    e.drone_name = "rostest emulator";
-    emulator_ = std::make_unique<ardrone_emulator::Emulator>(std::make_unique<ardrone_sim::Simulator>(sim, world), e);
-    faults_ = std::make_unique<ardrone_emulator::NavdataFaults>(emulator_.get());
-    faults_->setOverride([this](ardrone_protocol::NavdataPacket& p) { craft(p); });
-    emulator_->setAtTap([this](const uint8_t* data, size_t size, double) { onAt(data, size); });
-    emulator_->setStreamCallback(
-        [this](const ardrone_sim::CameraFrame&, const cv::Mat&)
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (first_video_send_ == 0.0)
-          {
-            first_video_send_ = wallNow();
-          }
-        });
-  }
-
-  void start()
-  {
-    emulator_->start();
-  }
-  void stop()
-  {
-    emulator_->stop();
-  }
-  // A restarted drone: bootstrap, sequence from 1, no known client.
-  void reboot()
-  {
-    emulator_->rebootFirmware();
-  }
-  // Navdata stops while everything else goes on.
-  void setNavdataPaused(bool paused)
-  {
-    faults_->setPaused(paused);
-  }
-  ardrone_emulator::NavdataFaults& faults()
-  {
-    return *faults_;
-  }
-
-  std::vector<SeenCommand> commands(const std::string& name, double since = 0.0)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<SeenCommand> out;
-    for (const SeenCommand& c : seen_)
-    {
-      if (c.cmd.name == name && c.time >= since)
-      {
-        out.push_back(c);
-      }
-    }
-    return out;
-  }
-  std::vector<std::pair<std::string, std::string>> configs()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return configs_;
-  }
-  int triggers()
-  {
-    return static_cast<int>(emulator_->status().firmware.navdata_triggers);
-  }
-  int videoConnections()
-  {
-    return static_cast<int>(emulator_->status().video_connections);
-  }
-  bool dumpSent()
-  {
-    return emulator_->status().config_dumps_sent > 0;
-  }
-  bool haveDriver()
-  {
-    return emulator_->status().navdata_client.has_value();
-  }
-  uint32_t sequence()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return sequence_;
-  }
-  // Wall time at which navdata `seq` was sent (0 if unknown); the sequence restarts after a reboot.
-  double sendTime(uint32_t seq)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = send_times_.find(seq);
-    return it == send_times_.end() ? 0.0 : it->second;
-  }
-  double firstVideoSend()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return first_video_send_;
-  }
-  int atParseErrors()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return static_cast<int>(parser_.totalErrors());
-  }
-  // Every AT datagram held a REF and a PCMD (the keep-alive) and fit 1024 bytes.
-  bool everyDatagramKeepsAlive()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return keepalive_ok_;
-  }
-  int datagrams()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return datagrams_;
-  }
-  // The drone is on the ground (flat trim is refused in flight).
-  bool onTheGround()
-  {
-    return (emulator_->status().state & ardrone_protocol::kStateFlying) == 0;
-  }
-
-  // A valid packet marked battery 13 %, for the foreign sources.
-  static std::vector<uint8_t> foreignPacket(uint32_t seq)
-  {
-    ardrone_protocol::NavdataPacket p;
-    p.sequence = seq;
-    p.demo = ardrone_protocol::NavdataDemo{};
-    p.demo->battery_percent = 13;
-    return ardrone_protocol::encodeNavdata(p);
-  }
-
-private:
-  // Pins the values the tests check (the drone's conventions; docs/PROTOCOL.md §4.5); bootstrap
-  // packets stay header-only.
-  void craft(ardrone_protocol::NavdataPacket& p)
-  {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      sequence_ = p.sequence;
-      send_times_[p.sequence] = wallNow();
-    }
-    if (p.hasState(ardrone_protocol::kStateNavdataBootstrap) || !p.demo)
-    {
-      return;
-    }
-    p.demo->ctrl_state = static_cast<uint32_t>(ardrone_protocol::kCtrlHovering) << 16;
-    p.demo->battery_percent = 73;
-    p.demo->theta_mdeg = 1000.0f;  // 1 deg nose up
-    p.demo->phi_mdeg = -2000.0f;   // 2 deg left wing down
-    p.demo->psi_mdeg = 90000.0f;   // 90 deg clockwise
-    p.demo->altitude_mm = 812;
-    p.demo->vx_mm_s = 500.0f;
-    p.demo->vy_mm_s = -250.0f;  // to the left
-    p.demo->vz_mm_s = 100.0f;   // down
-    p.time = ardrone_protocol::NavdataTime{ardrone_protocol::droneTimeRaw(100.0 + p.sequence * 0.005)};
-    if (p.raw_measures)
-    {
-      p.raw_measures->vbat_raw_mv = 12000;
-      p.raw_measures->alt_temp_raw_mm = 800;
-    }
-    if (p.phys_measures)
-    {
-      p.phys_measures->phys_accs_mg = {0.0f, 0.0f, -1000.0f};
-      p.phys_measures->phys_gyros_deg_s = {10.0f, 0.0f, -20.0f};
-    }
-    if (p.altitude)
-    {
-      p.altitude->altitude_raw_mm = 805;
-    }
-    if (p.magneto)
-    {
-      p.magneto->magneto_raw_mg = {200.0f, 100.0f, -300.0f};
-    }
-    if (p.pressure_raw)
-    {
-      p.pressure_raw->pressure_pa = 101325;
-    }
-  }
-
-  void onAt(const uint8_t* data, size_t size)
-  {
-    const double t = wallNow();
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++datagrams_;
-    bool ref = false;
-    bool pcmd = false;
-    for (const ardrone_protocol::AtCommand& c : parser_.parse(data, size))
-    {
-      seen_.push_back({c, t});
-      ref = ref || c.name == "REF";
-      pcmd = pcmd || c.name == "PCMD";
-      std::string key;
-      std::string value;
-      if (ardrone_protocol::decodeConfig(c, key, value))
-      {
-        configs_.emplace_back(key, value);
-      }
-    }
-    if (!ref || !pcmd || size > ardrone_protocol::kMaxAtDatagramBytes)
-    {
-      keepalive_ok_ = false;
-    }
-  }
-
-  std::unique_ptr<ardrone_emulator::Emulator> emulator_;
-  std::unique_ptr<ardrone_emulator::NavdataFaults> faults_;
-  std::mutex mutex_;
-  ardrone_protocol::AtParser parser_;
-  uint32_t sequence_ = 0;
-  int datagrams_ = 0;
-  bool keepalive_ok_ = true;
-  double first_video_send_ = 0.0;
-  std::vector<SeenCommand> seen_;
-  std::vector<std::pair<std::string, std::string>> configs_;
-  std::map<uint32_t, double> send_times_;
-};
-
-EmulatedDrone* g_peer = nullptr;
-
-std::string pcmdArgs(const ardrone_protocol::AtCommand& c)
-{
-  std::string s;
-  for (const ardrone_protocol::AtArgument& a : c.args)
-  {
-    s += (s.empty() ? "" : ",") + a.text;
-  }
-  return s;
-}
 
 void publishFor(ros::Publisher& pub, const geometry_msgs::Twist& t, double seconds)
 {
@@ -739,13 +489,27 @@ int main(int argc, char** argv)
   ros::NodeHandle nh;
   ardrone_driver::g_nh = &nh;
   ardrone_driver::EmulatedDrone drone{ardrone_driver::PeerConfig{}};
+  // The AR.Drone 1.0 of model1/ardrone_driver (driver.test passes it these ports), every fourth UVLC
+  // datagram garbage from the start.
+  ardrone_driver::PeerConfig config1;
+  config1.model = 1;
+  config1.navdata_port = 47654;
+  config1.at_port = 47656;
+  config1.video_port = 47655;
+  config1.control_port = 47659;
+  ardrone_driver::EmulatedDrone drone1{config1};
+  drone1.videoFaults().replaceEvery(4, std::vector<uint8_t>(1000, 0x5A));
   drone.start();
+  drone1.start();
   ardrone_driver::g_peer = &drone;
+  ardrone_driver::g_peer1 = &drone1;
   ardrone_driver::subscribeAll(nh);
+  ardrone_driver::g_driver1.subscribe(nh, "model1/");
   ros::AsyncSpinner spinner(2);
   spinner.start();
   const int result = RUN_ALL_TESTS();
   spinner.stop();
+  drone1.stop();
   drone.stop();
   return result;
 }

@@ -1,8 +1,8 @@
 #ifndef ARDRONE_DRIVER_TEST_ROS_ROSTEST_HELPERS_H
 #define ARDRONE_DRIVER_TEST_ROS_ROSTEST_HELPERS_H
 
-// What the driver's rostests share: every topic the node publishes recorded with its arrival time,
-// the diagnostics lookups, bounded waits.
+// What the driver's rostests share: every topic a driver node publishes recorded with its arrival
+// time, the diagnostics lookups, bounded waits.
 #include <ardrone_msgs/Navdata.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TwistWithCovarianceStamped.h>
@@ -81,40 +81,63 @@ struct Recorder
 };
 
 inline ros::NodeHandle* g_nh = nullptr;
-inline Recorder<ardrone_msgs::Navdata> g_navdata;
-inline Recorder<sensor_msgs::Imu> g_imu;
-inline Recorder<geometry_msgs::TwistWithCovarianceStamped> g_velocity;
-inline Recorder<sensor_msgs::Range> g_sonar;
-inline Recorder<sensor_msgs::MagneticField> g_mag;
-inline Recorder<sensor_msgs::Image> g_bottom;
-inline Recorder<sensor_msgs::CameraInfo> g_bottom_info;
-inline Recorder<sensor_msgs::Image> g_front;
-inline Recorder<sensor_msgs::CameraInfo> g_front_info;
+
+// Every topic one driver node publishes, under its namespace.
+struct DriverTopics
+{
+  Recorder<ardrone_msgs::Navdata> navdata;
+  Recorder<sensor_msgs::Imu> imu;
+  Recorder<geometry_msgs::TwistWithCovarianceStamped> velocity;
+  Recorder<sensor_msgs::Range> sonar;
+  Recorder<sensor_msgs::MagneticField> mag;
+  Recorder<sensor_msgs::Image> bottom;
+  Recorder<sensor_msgs::CameraInfo> bottom_info;
+  Recorder<sensor_msgs::Image> front;
+  Recorder<sensor_msgs::CameraInfo> front_info;
+
+  // ns: "" for the root namespace, else "model1/" and the like.
+  void subscribe(ros::NodeHandle& nh, const std::string& ns)
+  {
+    navdata.subscribe(nh, ns + "ardrone/navdata");
+    imu.subscribe(nh, ns + "ardrone/imu");
+    velocity.subscribe(nh, ns + "ardrone/velocity");
+    sonar.subscribe(nh, ns + "ardrone/sonar");
+    mag.subscribe(nh, ns + "ardrone/mag");
+    bottom.subscribe(nh, ns + "ardrone/bottom/image_raw");
+    bottom_info.subscribe(nh, ns + "ardrone/bottom/camera_info");
+    front.subscribe(nh, ns + "ardrone/front/image_raw");
+    front_info.subscribe(nh, ns + "ardrone/front/camera_info");
+  }
+};
+
+// The driver node in the root namespace (its topics under the names the tests use) and /diagnostics.
+inline DriverTopics g_driver;
+inline Recorder<ardrone_msgs::Navdata>& g_navdata = g_driver.navdata;
+inline Recorder<sensor_msgs::Imu>& g_imu = g_driver.imu;
+inline Recorder<geometry_msgs::TwistWithCovarianceStamped>& g_velocity = g_driver.velocity;
+inline Recorder<sensor_msgs::Range>& g_sonar = g_driver.sonar;
+inline Recorder<sensor_msgs::MagneticField>& g_mag = g_driver.mag;
+inline Recorder<sensor_msgs::Image>& g_bottom = g_driver.bottom;
+inline Recorder<sensor_msgs::CameraInfo>& g_bottom_info = g_driver.bottom_info;
+inline Recorder<sensor_msgs::Image>& g_front = g_driver.front;
+inline Recorder<sensor_msgs::CameraInfo>& g_front_info = g_driver.front_info;
 inline Recorder<diagnostic_msgs::DiagnosticArray> g_diagnostics;
 
-// Subscribes every recorder to the node's topics.
+// Subscribes the root driver's recorders and /diagnostics.
 inline void subscribeAll(ros::NodeHandle& nh)
 {
-  g_navdata.subscribe(nh, "ardrone/navdata");
-  g_imu.subscribe(nh, "ardrone/imu");
-  g_velocity.subscribe(nh, "ardrone/velocity");
-  g_sonar.subscribe(nh, "ardrone/sonar");
-  g_mag.subscribe(nh, "ardrone/mag");
-  g_bottom.subscribe(nh, "ardrone/bottom/image_raw");
-  g_bottom_info.subscribe(nh, "ardrone/bottom/camera_info");
-  g_front.subscribe(nh, "ardrone/front/image_raw");
-  g_front_info.subscribe(nh, "ardrone/front/camera_info");
+  g_driver.subscribe(nh, "");
   g_diagnostics.subscribe(nh, "/diagnostics");
 }
 
-// Level and message of the driver's diagnostic task `task` in one DiagnosticArray, or -1.
+// Level and message of diagnostic task `task` of the driver node `node` (its name without the leading
+// slash: "ardrone_driver", "model1/ardrone_driver") in one DiagnosticArray, or -1.
 inline int diagLevel(const diagnostic_msgs::DiagnosticArray& a, const std::string& task, std::string* message = nullptr,
-                     std::map<std::string, std::string>* values = nullptr)
+                     std::map<std::string, std::string>* values = nullptr, const std::string& node = "ardrone_driver")
 {
   for (const diagnostic_msgs::DiagnosticStatus& s : a.status)
   {
-    const std::string suffix = ": " + task;
-    if (s.name.size() >= suffix.size() && s.name.compare(s.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (s.name == node + ": " + task)
     {
       if (message)
       {
@@ -133,12 +156,13 @@ inline int diagLevel(const diagnostic_msgs::DiagnosticArray& a, const std::strin
   return -1;
 }
 
-inline int lastLinkLevel(std::string* message = nullptr, std::map<std::string, std::string>* values = nullptr)
+inline int lastLinkLevel(std::string* message = nullptr, std::map<std::string, std::string>* values = nullptr,
+                         const std::string& node = "ardrone_driver")
 {
   const auto all = g_diagnostics.copy();
   for (auto it = all.rbegin(); it != all.rend(); ++it)
   {
-    const int level = diagLevel(*it->first, "link", message, values);
+    const int level = diagLevel(*it->first, "link", message, values, node);
     if (level >= 0)
     {
       return level;

@@ -118,12 +118,21 @@ public:
   // Fault injection (fault_injection.h): called on the drone thread with every navdata datagram
   // before it is sent; it may rewrite it, or return false to drop it. Set before start().
   void setNavdataFilter(std::function<bool(std::vector<uint8_t>& datagram)> filter);
+  // Fault injection for an AR.Drone 1.0 (drone_model 1): called on the video thread with every UVLC
+  // datagram before it is sent; it may rewrite it, or return false to lose it (UvlcVideoServer::setFilter).
+  // Unused on a 2.0. Set before start().
+  void setVideoFilter(std::function<bool(std::vector<uint8_t>& datagram)> filter);
   // Called on the drone thread with every AT datagram received while the link is up (tests watch
   // the commands on the wire with it). Set before start().
   void setAtTap(std::function<void(const uint8_t* data, size_t size, double now_s)> tap);
   const EmulatorParams& params() const
   {
     return params_;
+  }
+  // 1 (AR.Drone 1.0) or 2, as the simulator's sensors.drone_model.
+  int droneModel() const
+  {
+    return ardrone1_ ? 1 : 2;
   }
 
   // Bound ports (the actual ones when the parameters asked for 0).
@@ -193,6 +202,7 @@ private:
   std::function<void(const ardrone_sim::DroneState&)> step_callback_;
   std::function<void(const ardrone_sim::CameraFrame&, const cv::Mat&)> stream_callback_;
   std::function<bool(std::vector<uint8_t>&)> navdata_filter_;
+  std::function<bool(std::vector<uint8_t>&)> video_filter_;
   std::function<void(const uint8_t*, size_t, double)> at_tap_;
 
   uint64_t steps_ = 0;

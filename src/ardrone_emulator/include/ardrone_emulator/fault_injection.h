@@ -69,6 +69,40 @@ private:
   UdpPort other_address_;
 };
 
+// AR.Drone 1.0 video faults (drone_model 1: UVLC pictures over UDP) for the client's tests:
+//  - garbage: every n-th datagram replaced by given bytes (a client must count it and drop it);
+//  - a video pause: no picture reaches the client (lost on the way) while navdata, AT and control
+//    go on, so that the client's wake-up re-send after its read timeout can be seen (the emulator's
+//    status counts every wake-up as a video connection).
+// Installs the Emulator's video filter: construct it before Emulator::start(), keep it alive while
+// the emulator runs. Throws std::invalid_argument for an emulator that is not a 1.0. Thread-safe.
+class VideoFaults
+{
+public:
+  struct Counters
+  {
+    uint64_t replaced = 0;  // datagrams replaced by the garbage bytes
+    uint64_t paused = 0;    // datagrams lost while paused
+  };
+
+  explicit VideoFaults(Emulator* emulator);
+
+  // From now on every n-th datagram (n >= 1) is `bytes` instead of the picture; n = 0 turns it off.
+  void replaceEvery(int n, const std::vector<uint8_t>& bytes);
+  void setPaused(bool paused);
+  Counters counters() const;
+
+private:
+  bool filter(std::vector<uint8_t>& datagram);
+
+  mutable std::mutex mutex_;
+  int every_ = 0;
+  std::vector<uint8_t> garbage_;
+  uint64_t seen_ = 0;  // datagrams since replaceEvery()
+  bool paused_ = false;
+  Counters counters_;
+};
+
 }  // namespace ardrone_emulator
 
 #endif  // ARDRONE_EMULATOR_FAULT_INJECTION_H

@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ardrone_protocol/net.h"
@@ -54,6 +56,14 @@ public:
   bool sendCameraImages(int channel, const uint8_t* front_rgb, int front_w, int front_h, const uint8_t* bottom_rgb,
                         int bottom_w, int bottom_h, uint32_t frame_number);
 
+  // Fault injection for a client's tests: f(datagram) is called with each encoded picture before it
+  // is sent; it may rewrite it (garbage the client must drop), or return false to lose it on the way
+  // (the picture still counts as sent, as over a lossy link). Null = off.
+  void setFilter(std::function<bool(std::vector<uint8_t>& datagram)> f)
+  {
+    filter_ = std::move(f);
+  }
+
   uint16_t localPort() const
   {
     return socket_.localPort();
@@ -87,6 +97,8 @@ private:
   std::vector<uint8_t> front_;
   std::vector<uint8_t> bottom_;
   std::vector<uint8_t> last_;
+  std::function<bool(std::vector<uint8_t>&)> filter_;
+  std::vector<uint8_t> filtered_;  // the datagram the filter made of last_
   uint64_t sent_ = 0;
   uint64_t bytes_ = 0;
   uint64_t wakeups_ = 0;
