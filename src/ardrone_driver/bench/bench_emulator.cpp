@@ -3,17 +3,14 @@
 // this process receives the navdata and the video stream with the driver's own decoders. Reports
 // the navdata rate and its worst gap, the video frame rate decoded, the encoder's time per frame,
 // the delay from the simulator delivering a frame to its decoded picture, the H.264 bitrate, and
-// the drone thread's pacing. Prints a table and writes DIR/emulator.json. The same for an emulated
-// AR.Drone 1.0 (drone_model 1: UVLC pictures over UDP, decoded by the driver's UvlcVideoLink, with
-// their PSNR against the pictures the emulator composed) in DIR/emulator_model1.json. --model 1|2
-// runs one of them.
+// the drone thread's pacing. Prints a table and writes DIR/emulator.json (ardrone_common's bench
+// report). The same for an emulated AR.Drone 1.0 (drone_model 1: UVLC pictures over UDP, decoded by
+// the driver's UvlcVideoLink, with their PSNR against the pictures the emulator composed) in
+// DIR/emulator_model1.json. --model 1|2 runs one of them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -22,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "ardrone_common/bench_report.h"
 #include "ardrone_driver/drone_link.h"
 #include "ardrone_driver/uvlc_video_link.h"
 #include "ardrone_driver/video_decoder.h"
@@ -40,8 +38,9 @@ double secondsSince(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// One run against an emulated AR.Drone `model` (1 or 2); 0 on success.
-int runBench(int model, double duration_s, const std::string& out_dir)
+// One run against an emulated AR.Drone `model` (1 or 2), its report written into args.outDir(); 0 on
+// success.
+int runBench(int model, double duration_s, const ardrone_common::BenchArgs& args)
 {
   const bool ardrone1 = model == 1;
   try
@@ -234,111 +233,92 @@ int runBench(int model, double duration_s, const std::string& out_dir)
       return 1;
     }
 
-    std::vector<std::pair<std::string, double>> figures = {
-        {"navdata_rate_hz", packets / measured_s},
-        {"navdata_max_gap_ms", max_gap_s * 1000.0},
-        {"video_fps", images / measured_s},
-        {"video_bitrate_kbps", video_bytes * 8.0 / 1000.0 / measured_s},
-        {"video_encode_ms_mean", s.video_encode_ms_mean},
-        {"video_encode_ms_max", s.video_encode_ms_max},
-        {"video_encode_to_decoded_ms_mean", images > 0 ? delay_sum_ms / images : 0.0},
-        {"video_encode_to_decoded_ms_max", delay_max_ms},
-        {"drone_thread_max_lateness_ms", s.max_lateness_s * 1000.0},
-        {"drone_thread_pacing_resets", static_cast<double>(s.pacing_resets)},
-        {"config_rejected", static_cast<double>(s.firmware.config_rejected)},
-        {"com_watchdog_events", static_cast<double>(s.firmware.com_watchdog_events)},
-    };
+    ardrone_common::BenchReport report(
+        ardrone1 ? "emulator_model1" : "emulator",
+        ardrone1
+            ? "ardrone_emulator as an AR.Drone 1.0 (drone_model 1) over loopback for measured_s of flight after "
+              "ardrone_driver's DroneLink configured it in model 1 (full navdata, UVLC, bottom camera 15 fps, all "
+              "noise on): navdata packets per second and the longest gap, UVLC pictures per second decoded by the "
+              "driver's UvlcVideoLink (176x144) and their bitrate, the emulator's time per picture (compose, "
+              "RGB->YUV, UVLC encode, send), the delay from the encoder to the decoded picture here, the decoded "
+              "pictures' PSNR against the pictures the emulator composed, the drone thread's pacing, configuration "
+              "writes refused and com-watchdog trips"
+            : "ardrone_emulator over loopback for measured_s of flight after ardrone_driver's DroneLink configured "
+              "it (full navdata, bottom camera 15 fps, all noise on): navdata packets per second received and the "
+              "longest gap, pictures per second decoded by the driver's decoder and their H.264 bitrate, the "
+              "emulator's time per frame from the camera picture to the PaVE frame (upscale, RGB->YUV, libx264), "
+              "the delay from handing a frame to the encoder to its decoded picture here, the drone thread's worst "
+              "start after its 5 ms deadline and its pacing restarts, configuration writes refused and "
+              "com-watchdog trips");
+    report.add("measured_s", measured_s, "s");
+    report.add("navdata_rate_hz", packets / measured_s, "Hz");
+    report.add("navdata_max_gap_ms", max_gap_s * 1000.0, "ms");
+    report.add("video_fps", images / measured_s, "fps");
+    report.add("video_bitrate_kbps", video_bytes * 8.0 / 1000.0 / measured_s, "kbit/s");
+    report.add("video_encode_ms_mean", s.video_encode_ms_mean, "ms");
+    report.add("video_encode_ms_max", s.video_encode_ms_max, "ms");
+    report.add("video_encode_to_decoded_ms_mean", images > 0 ? delay_sum_ms / images : 0.0, "ms");
+    report.add("video_encode_to_decoded_ms_max", delay_max_ms, "ms");
+    report.add("drone_thread_max_lateness_ms", s.max_lateness_s * 1000.0, "ms");
+    report.add("drone_thread_pacing_resets", static_cast<double>(s.pacing_resets), "count");
+    report.add("config_rejected", static_cast<double>(s.firmware.config_rejected), "count");
+    report.add("com_watchdog_events", static_cast<double>(s.firmware.com_watchdog_events), "count");
     if (ardrone1)
     {
-      figures.emplace_back("video_psnr_db_mean", psnr_count > 0 ? psnr_sum / psnr_count : 0.0);
-      figures.emplace_back("video_psnr_db_min", psnr_count > 0 ? psnr_min : 0.0);
-      figures.emplace_back("video_pictures_compared", static_cast<double>(psnr_count));
-      figures.emplace_back("video_uvlc_errors", uvlc ? static_cast<double>(uvlc->decoder().totalErrors()) : 0.0);
+      report.add("video_psnr_db_mean", psnr_count > 0 ? psnr_sum / psnr_count : 0.0, "dB");
+      report.add("video_psnr_db_min", psnr_count > 0 ? psnr_min : 0.0, "dB");
+      report.add("video_pictures_compared", static_cast<double>(psnr_count), "count");
+      report.add("video_uvlc_errors", uvlc ? static_cast<double>(uvlc->decoder().totalErrors()) : 0.0, "count");
     }
-    std::printf("AR.Drone %s\n%-40s %12s\n", ardrone1 ? "1.0 (drone_model 1, UVLC over UDP)" : "2.0", "figure",
-                "value");
-    for (const auto& f : figures)
-    {
-      std::printf("%-40s %12.3f\n", f.first.c_str(), f.second);
-    }
-    std::filesystem::create_directories(out_dir);
-    const std::string path = out_dir + (ardrone1 ? "/emulator_model1.json" : "/emulator.json");
-    std::ofstream json(path);
-    if (ardrone1)
-    {
-      json << "{\n  \"description\": \"ardrone_emulator as an AR.Drone 1.0 (drone_model 1) over loopback for "
-           << measured_s
-           << " s of flight after ardrone_driver's DroneLink configured it in model 1 (full navdata, UVLC, bottom "
-              "camera 15 fps, all noise on): navdata packets per second and the longest gap, UVLC pictures per "
-              "second decoded by the driver's UvlcVideoLink (176x144) and their bitrate, the emulator's time per "
-              "picture (compose, RGB->YUV, UVLC encode, send), the delay from the encoder to the decoded picture "
-              "here, the decoded pictures' PSNR against the pictures the emulator composed, the drone thread's "
-              "pacing, configuration writes refused and com-watchdog trips\",\n"
-           << "  \"units\": \"Hz, ms, fps, kbit/s, dB, counts\"";
-    }
-    else
-    {
-      json << "{\n  \"description\": \"ardrone_emulator over loopback for " << measured_s
-           << " s of flight after ardrone_driver's DroneLink configured it (full navdata, bottom camera 15 fps, "
-              "all noise on): navdata packets per second received and the longest gap, pictures per second "
-              "decoded by the driver's decoder and their H.264 bitrate, the emulator's time per frame from the "
-              "camera picture to the PaVE frame (upscale, RGB->YUV, libx264), the delay from handing a frame to "
-              "the encoder to its decoded picture here, the drone thread's worst start after its 5 ms deadline and "
-              "its pacing restarts, configuration writes refused and com-watchdog trips\",\n"
-           << "  \"units\": \"Hz, ms, fps, kbit/s, counts\"";
-    }
-    for (const auto& f : figures)
-    {
-      json << ",\n  \"" << f.first << "\": " << f.second;
-    }
-    json << "\n}\n";
-    std::printf("wrote %s\n", path.c_str());
+    std::printf("AR.Drone %s\n", ardrone1 ? "1.0 (drone_model 1, UVLC over UDP)" : "2.0");
+    return ardrone_common::finishBench(report, args);
   }
   catch (const std::exception& e)
   {
     std::fprintf(stderr, "bench_emulator: %s\n", e.what());
     return 1;
   }
-  return 0;
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string out_dir = ".";
-  double duration_s = 10.0;
-  int model = 0;  // both
-  for (int i = 1; i < argc; ++i)
+  ardrone_common::BenchArgs args(
+      "ardrone_driver: the protocol emulator over loopback as the driver sees it, as an AR.Drone 2.0 "
+      "(emulator.json) and 1.0 (emulator_model1.json).");
+  args.option("seconds", "10", "seconds of flight measured per model");
+  args.option("model", "both", "1 or 2: only that AR.Drone model");
+  if (!args.parse(argc, argv))
   {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-    {
-      out_dir = argv[++i];
-    }
-    else if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc)
-    {
-      duration_s = std::atof(argv[++i]);
-    }
-    else if (std::strcmp(argv[i], "--model") == 0 && i + 1 < argc)
-    {
-      model = std::atoi(argv[++i]);
-      if (model != 1 && model != 2)
-      {
-        std::fprintf(stderr, "bench_emulator: --model must be 1 or 2\n");
-        return 2;
-      }
-    }
-    else
-    {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--seconds S] [--model 1|2]\n", argv[0]);
-      return 2;
-    }
+    return 2;
+  }
+  const std::string model = args.get("model");
+  if (model != "both" && model != "1" && model != "2")
+  {
+    std::fprintf(stderr, "bench_emulator: --model must be 1 or 2\n");
+    return 2;
+  }
+  double duration_s = 0.0;
+  try
+  {
+    duration_s = args.getDouble("seconds");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::fprintf(stderr, "bench_emulator: %s\n", e.what());
+    return 2;
+  }
+  if (!(duration_s > 0.0))
+  {
+    std::fprintf(stderr, "bench_emulator: --seconds must be > 0\n");
+    return 2;
   }
   int rc = 0;
   for (int m : {2, 1})
   {
-    if (model == 0 || model == m)
+    if (model == "both" || model == std::to_string(m))
     {
-      rc |= runBench(m, duration_s, out_dir);
+      rc |= runBench(m, duration_s, args);
     }
   }
   return rc;
