@@ -23,23 +23,6 @@ std::string formatText(const char* fmt, ...)
   return buffer;
 }
 
-const char* cameraName(int channel)
-{
-  switch (channel)
-  {
-    case 0:
-      return "front";
-    case 1:
-      return "bottom";
-    case 2:
-      return "front with bottom inset";
-    case 3:
-      return "bottom with front inset";
-    default:
-      return "unknown";
-  }
-}
-
 DroneClient::DroneClient(const DriverParams& params, Callbacks callbacks)
     : params_(params),
       callbacks_(std::move(callbacks)),

@@ -150,8 +150,8 @@ void DroneClient::handleEvents(const std::vector<LinkEvent>& events)
         break;
       case LinkEvent::Type::kVideoChannelChanged:
         notify(Level::kInfo, Topic::kVideo,
-               formatText("active camera: %s (video_channel %s acknowledged)", cameraName(std::atoi(e.detail.c_str())),
-                          e.detail.c_str()));
+               formatText("active camera: %s (video_channel %s acknowledged)",
+                          ardrone_protocol::videoChannelName(std::atoi(e.detail.c_str())), e.detail.c_str()));
         break;
     }
   }

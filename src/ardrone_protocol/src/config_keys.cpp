@@ -4,6 +4,23 @@
 
 namespace ardrone_protocol
 {
+const char* videoChannelName(int channel)
+{
+  switch (channel)
+  {
+    case 0:
+      return "front";
+    case 1:
+      return "bottom";
+    case 2:
+      return "front with bottom inset";
+    case 3:
+      return "bottom with front inset";
+    default:
+      return "unknown";
+  }
+}
+
 std::string findConfigValue(const std::string& dump, const std::string& key)
 {
   std::istringstream lines(dump.substr(0, dump.find('\0')));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "ardrone_protocol/config_keys.h"
 #include "validation.h"
 
 namespace ardrone_sim
@@ -54,17 +55,12 @@ void SimParams::validate() const
   bottom_camera.validate("bottom");
   front_camera.validate("front");
   render.validate();
-  const int channels = videoChannelCount(sensors.drone_model);
+  const int channels = ardrone_protocol::videoChannelCount(sensors.drone_model);
   if (video_channel < 0 || video_channel >= channels)
   {
     detail::fail("SimParams", "video_channel", video_channel,
                  sensors.drone_model == 1 ? "must be 0..3 on an AR.Drone 1" : "must be 0 (front) or 1 (bottom)");
   }
-}
-
-int videoChannelCount(int drone_model)
-{
-  return drone_model == 1 ? 4 : 2;
 }
 
 Simulator::Simulator(const SimParams& params, std::shared_ptr<const World> world, const SensorMounts& mounts)
@@ -123,7 +119,7 @@ bool Simulator::flatTrim()
 
 int Simulator::videoChannelCount() const
 {
-  return ardrone_sim::videoChannelCount(params_.sensors.drone_model);
+  return ardrone_protocol::videoChannelCount(params_.sensors.drone_model);
 }
 
 void Simulator::setVideoChannel(int channel)

@@ -21,9 +21,6 @@
 
 namespace ardrone_driver
 {
-// "front", "bottom", "front with bottom inset", "bottom with front inset" for video_channel 0..3.
-const char* cameraName(int channel);
-
 // printf-style formatting for notices.
 std::string formatText(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "ardrone_driver/ros/driver_ros.h"
+#include "ardrone_protocol/config_keys.h"
 
 namespace ardrone_driver
 {
@@ -42,7 +43,7 @@ void DriverRos::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.addf("navdata age (s)", "%.3f", s.navdata_age_s);
   stat.addf("navdata rate (Hz)", "%.1f", navdata_rate_hz_);
   stat.add("hovering (no fresh cmd_vel)", s.hovering);
-  stat.add("active camera", cameraName(s.active_channel));
+  stat.add("active camera", ardrone_protocol::videoChannelName(s.active_channel));
   stat.add("AT datagrams sent", s.at_datagrams);
   stat.add("AT send errors", s.at_send_errors);
   stat.add("AT sequence", s.next_at_sequence);
@@ -168,7 +169,7 @@ void DriverRos::diagnoseConfig(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("failed", s.config_failed);
   stat.add("retries", s.config_retries);
   stat.add("pending", s.config_pending);
-  stat.add("requested camera", cameraName(s.requested_channel));
+  stat.add("requested camera", ardrone_protocol::videoChannelName(s.requested_channel));
 }
 
 }  // namespace ardrone_driver

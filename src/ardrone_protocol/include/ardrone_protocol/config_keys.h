@@ -73,6 +73,9 @@ constexpr int videoChannelCount(int model)
 {
   return model == 1 ? 4 : 2;
 }
+// What video:video_channel `channel` shows: "front", "bottom", "front with bottom inset",
+// "bottom with front inset" (0..3; 2 and 3 on an AR.Drone 1.0 only), "unknown" for anything else.
+const char* videoChannelName(int channel);
 
 // Parses the text of the drone's configuration dump (AT*CTRL=4 over TCP 5559): lines
 // "section:key = value"; the dump ends with a NUL byte. Returns the value of `key`, or "" if absent.

@@ -40,6 +40,12 @@ TEST(ConfigKeys, ControlRanges)
   EXPECT_FALSE(altitudeMaxAccepted(100001));
   EXPECT_EQ(videoChannelCount(1), 4);
   EXPECT_EQ(videoChannelCount(2), 2);
+  EXPECT_STREQ(videoChannelName(kVideoChannelFront), "front");
+  EXPECT_STREQ(videoChannelName(kVideoChannelBottom), "bottom");
+  EXPECT_STREQ(videoChannelName(2), "front with bottom inset");
+  EXPECT_STREQ(videoChannelName(3), "bottom with front inset");
+  EXPECT_STREQ(videoChannelName(4), "unknown");
+  EXPECT_STREQ(videoChannelName(-1), "unknown");
 }
 
 // ardrone_autonomy compares each component with fabs(v) < 1e-6: 1e-6 itself is not zero.

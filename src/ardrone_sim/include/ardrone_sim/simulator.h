@@ -48,9 +48,6 @@ struct SimParams
   void validate() const;
 };
 
-// Number of video channels of a drone model (ardrone_autonomy's togglecam cycles through them).
-int videoChannelCount(int drone_model);
-
 // The simulated AR.Drone: motion model + sensor model + cameras over a world. Step it at step_s;
 // read the truth, the latest navdata sample and the delivered video frames. ROS-free: the node
 // and the protocol emulator both drive this class.
