@@ -259,6 +259,31 @@ void Emulator::droneLoop()
   }
 }
 
+bool Emulator::nextVideoJob(bool client_connected, VideoJob* job)
+{
+  std::unique_lock<std::mutex> lock(video_mutex_);
+  video_status_.video_connected = client_connected;
+  video_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !video_queue_.empty() || !running_; });
+  if (video_queue_.empty())
+  {
+    return false;
+  }
+  *job = std::move(video_queue_.front());
+  video_queue_.pop_front();
+  return true;
+}
+
+void Emulator::countSentLocked(double encode_ms, double latency_ms, uint64_t bytes, bool idr)
+{
+  EmulatorStatus& v = video_status_;
+  ++v.video_frames_sent;
+  v.video_idr_frames += idr ? 1 : 0;
+  v.video_bytes_sent += bytes;
+  accumulate(encode_ms, v.video_frames_sent, &v.video_encode_ms_mean);
+  accumulate(latency_ms, v.video_frames_sent, &v.video_latency_ms_mean);
+  v.video_encode_ms_max = std::max(v.video_encode_ms_max, encode_ms);
+}
+
 void Emulator::videoLoop()
 {
   std::unique_ptr<H264Encoder> encoder;
@@ -285,21 +310,10 @@ void Emulator::videoLoop()
     {
       client.close();
     }
-    {
-      std::lock_guard<std::mutex> lock(video_mutex_);
-      video_status_.video_connected = client.open();
-    }
-
     VideoJob job;
+    if (!nextVideoJob(client.open(), &job))
     {
-      std::unique_lock<std::mutex> lock(video_mutex_);
-      video_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !video_queue_.empty() || !running_; });
-      if (video_queue_.empty())
-      {
-        continue;
-      }
-      job = std::move(video_queue_.front());
-      video_queue_.pop_front();
+      continue;
     }
     const bool over_rate = job.frame.capture_time_s - last_capture_s < 1.0 / job.codec_fps - fps_slack_s;
     if (!client.open() || !link_up_ || over_rate)
@@ -353,13 +367,7 @@ void Emulator::videoLoop()
     }
     last_capture_s = job.frame.capture_time_s;
     stream_position += encoded.annexb.size();
-    EmulatorStatus& v = video_status_;
-    ++v.video_frames_sent;
-    v.video_idr_frames += encoded.idr ? 1 : 0;
-    v.video_bytes_sent += pave.size();
-    accumulate(encode_ms, v.video_frames_sent, &v.video_encode_ms_mean);
-    accumulate(latency_ms, v.video_frames_sent, &v.video_latency_ms_mean);
-    v.video_encode_ms_max = std::max(v.video_encode_ms_max, encode_ms);
+    countSentLocked(encode_ms, latency_ms, pave.size(), encoded.idr);
   }
 }
 
@@ -385,20 +393,10 @@ void Emulator::uvlcVideoLoop()
         ++video_status_.video_connections;
       }
     }
-    {
-      std::lock_guard<std::mutex> lock(video_mutex_);
-      video_status_.video_connected = uvlc_server_->hasClient();
-    }
     VideoJob job;
+    if (!nextVideoJob(uvlc_server_->hasClient(), &job))
     {
-      std::unique_lock<std::mutex> lock(video_mutex_);
-      video_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !video_queue_.empty() || !running_; });
-      if (video_queue_.empty())
-      {
-        continue;
-      }
-      job = std::move(video_queue_.front());
-      video_queue_.pop_front();
+      continue;
     }
     const bool is_bottom = job.frame.camera == ardrone_sim::CameraId::kBottom;
     cv::Mat& latest = is_bottom ? bottom : front;
@@ -439,13 +437,7 @@ void Emulator::uvlcVideoLoop()
       continue;
     }
     last_capture_s = job.frame.capture_time_s;
-    EmulatorStatus& v = video_status_;
-    ++v.video_frames_sent;
-    ++v.video_idr_frames;  // every UVLC picture is intra
-    v.video_bytes_sent += uvlc_server_->bytesSent() - bytes_before;
-    accumulate(encode_ms, v.video_frames_sent, &v.video_encode_ms_mean);
-    accumulate(latency_ms, v.video_frames_sent, &v.video_latency_ms_mean);
-    v.video_encode_ms_max = std::max(v.video_encode_ms_max, encode_ms);
+    countSentLocked(encode_ms, latency_ms, uvlc_server_->bytesSent() - bytes_before, true);  // UVLC: all intra
   }
 }
 

@@ -176,6 +176,10 @@ private:
   void droneLoop();
   void videoLoop();
   void uvlcVideoLoop();
+  // The video threads' shared steps: publish whether a client is connected and wait up to 20 ms for
+  // the next frame (false: none); count one frame sent (video_mutex_ held).
+  bool nextVideoJob(bool client_connected, VideoJob* job);
+  void countSentLocked(double encode_ms, double latency_ms, uint64_t bytes, bool idr);
   void controlLoop();
   void readUdp(double now_s);
 
