@@ -122,34 +122,31 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_DRIVER_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   get_filename_component(ARDRONE_DRIVER_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config" ABSOLUTE)
 
-  catkin_add_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
-  target_link_libraries(driver_pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
-  target_compile_options(driver_pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  catkin_add_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
-  target_link_libraries(driver_drone_link_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-
-  catkin_add_gtest(driver_params_test test/unit/params_test.cpp)
-  target_link_libraries(driver_params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
-  target_compile_options(driver_params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_params_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  # A unit test of the ROS-free core: ardrone_common's gtest (the one main, the warning flags), the
+  # core's include directories, the captures and the suite's config directory.
+  function(driver_core_gtest target)
+    ardrone_add_gtest(${target} ${ARGN})
+    target_link_libraries(${target} ${PROJECT_NAME}_core)
+    target_include_directories(${target} SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
+    target_compile_definitions(${target} PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}"
+      ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  endfunction()
+  driver_core_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
+  target_link_libraries(driver_pave_video_test PkgConfig::LIBAV)
+  driver_core_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
+  driver_core_gtest(driver_params_test test/unit/params_test.cpp)
+  target_link_libraries(driver_params_test PkgConfig::YAMLCPP)
+  driver_core_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp
+    test/fuzz/uvlc_fuzz_target.cpp)
+  driver_core_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
+  # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
+  driver_core_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
 
   catkin_add_gtest(driver_conversions_test test/unit/conversions_test.cpp)
   target_link_libraries(driver_conversions_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_conversions_test SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_conversions_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_conversions_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  catkin_add_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
-  target_link_libraries(driver_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
 
   # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
   find_package(ardrone_emulator REQUIRED)
@@ -197,25 +194,3 @@ target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 target_include_directories(bench_uvlc SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
-  target_link_libraries(driver_uvlc_codec_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_codec_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-endif()
-
-if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
-  target_link_libraries(driver_uvlc_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
-  catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
-  target_link_libraries(driver_uvlc_video_link_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_video_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-endif()

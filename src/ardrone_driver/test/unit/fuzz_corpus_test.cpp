@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../fuzz/fuzz_targets.h"
+#include "../fuzz/uvlc_fuzz_target.h"
 
 namespace ardrone_driver
 {
@@ -33,7 +34,8 @@ void replay(const std::string& target, bool (*body)(const uint8_t*, size_t))
     EXPECT_TRUE(body(d.data(), d.size())) << e.path();
     ++n;
   }
-  EXPECT_GE(n, 10u) << "corpus of " << target << " is nearly empty: run FUZZ_UPDATE_CORPUS=1 scripts/fuzz";
+  EXPECT_GE(n, 10u) << "corpus of " << target << " is nearly empty: run FUZZ_TARGETS=" << target
+                    << " FUZZ_UPDATE_CORPUS=1 scripts/fuzz";
 }
 
 TEST(FuzzCorpus, Navdata)
@@ -49,6 +51,25 @@ TEST(FuzzCorpus, Pave)
 TEST(FuzzCorpus, At)
 {
   replay("at", fuzzAt);
+}
+
+// The UVLC decoder's corpus (target "uvlc").
+TEST(FuzzCorpus, Uvlc)
+{
+  replay("uvlc", fuzzUvlc);
+}
+
+TEST(FuzzCorpus, UvlcEdgeInputs)
+{
+  const std::vector<uint8_t> empty;
+  EXPECT_TRUE(fuzzUvlc(empty.data(), 0));
+  for (uint8_t mode : {0x00, 0x03, 0x80, 0x83})
+  {
+    std::vector<uint8_t> d = {mode, 0x00, 0x80, 0x00, 0x00};
+    EXPECT_TRUE(fuzzUvlc(d.data(), d.size()));
+    d.resize(64, 0xFF);
+    EXPECT_TRUE(fuzzUvlc(d.data(), d.size()));
+  }
 }
 
 TEST(FuzzCorpus, RealCapturesKeepTheProperties)
