@@ -451,6 +451,12 @@ TEST(Emulator, ControlPortSendsTheConfigurationDumpOnCtrl4)
   ASSERT_NE(dump.find('\0'), std::string::npos) << "the dump ends with a NUL byte";
   EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "general:num_version_soft"), "2.4.8");
   EXPECT_EQ(ardrone_protocol::findConfigValue(dump, "video:video_channel"), "1");
+  // The control thread counts the dump once its send has returned, which a loaded machine may
+  // schedule after this thread has read the bytes.
+  for (int i = 0; i < 100 && emulator->status().config_dumps_sent == 0; ++i)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_EQ(emulator->status().config_dumps_sent, 1u);
 }
 
