@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "../test/capture_pictures.h"
 #include "ardrone_common/bench_report.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/pave.h"
@@ -33,44 +34,6 @@ using ardrone_protocol::UvlcStatus;
 using ardrone_protocol::YuvPicture;
 using Clock = std::chrono::steady_clock;
 constexpr double kMinSeconds = 1.0;
-
-std::vector<uint8_t> firstIdrRgb(const std::string& path, uint32_t& width, uint32_t& height)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    std::fprintf(stderr, "bench_uvlc: cannot read %s (use --data DIR)\n", path.c_str());
-    std::exit(1);
-  }
-  const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ardrone_protocol::PaveParser parser;
-  parser.feed(d.data(), d.size());
-  VideoDecoder decoder;
-  ardrone_protocol::PaveFrame f;
-  while (parser.next(f))
-  {
-    DecodedImage img;
-    if (decoder.decode(f, img) == VideoDecodeStatus::kImage)
-    {
-      width = img.width;
-      height = img.height;
-      return img.rgb;
-    }
-  }
-  std::fprintf(stderr, "bench_uvlc: no picture decoded from %s\n", path.c_str());
-  std::exit(1);
-}
-
-std::vector<uint8_t> crop(const std::vector<uint8_t>& rgb, uint32_t width, int x0, int y0, int w, int h)
-{
-  std::vector<uint8_t> out;
-  for (int y = y0; y < y0 + h; ++y)
-  {
-    const auto row = rgb.begin() + (static_cast<size_t>(y) * width + x0) * 3;
-    out.insert(out.end(), row, row + w * 3);
-  }
-  return out;
-}
 
 double threadCpuSeconds()
 {
@@ -151,7 +114,14 @@ int main(int argc, char** argv)
   const std::string data_dir = args.get("data");
   uint32_t width = 0;
   uint32_t height = 0;
-  const std::vector<uint8_t> photo = ardrone_driver::firstIdrRgb(data_dir + "/pave.bin", width, height);
+  const std::vector<std::vector<uint8_t>> photos =
+      ardrone_driver::captureIdrPictures(data_dir + "/pave.bin", width, height);
+  if (photos.empty())
+  {
+    std::fprintf(stderr, "bench_uvlc: no picture decoded from %s/pave.bin (use --data DIR)\n", data_dir.c_str());
+    return 1;
+  }
+  const std::vector<uint8_t>& photo = photos.front();
   if (width < 320 || height < 240)
   {
     std::fprintf(stderr, "bench_uvlc: capture picture %ux%u is smaller than 320x240\n", width, height);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../capture_pictures.h"
 #include "ardrone_driver/ardrone1_camera.h"
 #include "ardrone_driver/video_decoder.h"
 #include "ardrone_protocol/pave.h"
@@ -568,35 +569,7 @@ TEST(Uvlc, EverySizeTheHeaderAllowsRoundTrips)
 // decoded with libavcodec, cropped to the 1.0's two picture sizes.
 std::vector<std::vector<uint8_t>> realPictures(uint32_t& width, uint32_t& height)
 {
-  std::ifstream in(std::string(ARDRONE_DRIVER_TEST_DATA) + "/pave.bin", std::ios::binary);
-  const std::vector<uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ardrone_protocol::PaveParser parser;
-  parser.feed(d.data(), d.size());
-  VideoDecoder decoder;
-  std::vector<std::vector<uint8_t>> idr;
-  ardrone_protocol::PaveFrame f;
-  while (parser.next(f))
-  {
-    DecodedImage img;
-    if (decoder.decode(f, img) == VideoDecodeStatus::kImage && f.header.frame_type == ardrone_protocol::kPaveFrameIdr)
-    {
-      idr.push_back(img.rgb);
-      width = img.width;
-      height = img.height;
-    }
-  }
-  return idr;
-}
-
-std::vector<uint8_t> crop(const std::vector<uint8_t>& rgb, uint32_t width, int x0, int y0, int w, int h)
-{
-  std::vector<uint8_t> out;
-  for (int y = y0; y < y0 + h; ++y)
-  {
-    const auto row = rgb.begin() + (static_cast<size_t>(y) * width + x0) * 3;
-    out.insert(out.end(), row, row + w * 3);
-  }
-  return out;
+  return captureIdrPictures(std::string(ARDRONE_DRIVER_TEST_DATA) + "/pave.bin", width, height);
 }
 
 TEST(Uvlc, RealPhotographsRoundTripAboveThePsnrFloors)
