@@ -122,41 +122,31 @@ if(CATKIN_ENABLE_TESTING)
   set(ARDRONE_DRIVER_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   get_filename_component(ARDRONE_DRIVER_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config" ABSOLUTE)
 
-  catkin_add_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
-  target_link_libraries(driver_pave_video_test ${PROJECT_NAME}_core PkgConfig::LIBAV gtest_main)
-  target_compile_options(driver_pave_video_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_pave_video_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_pave_video_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  catkin_add_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
-  target_link_libraries(driver_drone_link_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_drone_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_drone_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-
-  catkin_add_gtest(driver_params_test test/unit/params_test.cpp)
-  target_link_libraries(driver_params_test ${PROJECT_NAME}_core PkgConfig::YAMLCPP gtest_main)
-  target_compile_options(driver_params_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_params_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_params_test PRIVATE ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  # A unit test of the ROS-free core: ardrone_common's gtest (the one main, the warning flags), the
+  # core's include directories, the captures and the suite's config directory.
+  function(driver_core_gtest target)
+    ardrone_add_gtest(${target} ${ARGN})
+    target_link_libraries(${target} ${PROJECT_NAME}_core)
+    target_include_directories(${target} SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
+    target_compile_definitions(${target} PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}"
+      ARDRONE_DRIVER_CONFIG_DIR="${ARDRONE_DRIVER_CONFIG_DIR}")
+  endfunction()
+  driver_core_gtest(driver_pave_video_test test/unit/pave_video_test.cpp)
+  target_link_libraries(driver_pave_video_test PkgConfig::LIBAV)
+  driver_core_gtest(driver_drone_link_test test/unit/drone_link_test.cpp)
+  driver_core_gtest(driver_params_test test/unit/params_test.cpp)
+  target_link_libraries(driver_params_test PkgConfig::YAMLCPP)
+  driver_core_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp
+    test/fuzz/uvlc_fuzz_target.cpp)
+  driver_core_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
+  # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
+  driver_core_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
 
   catkin_add_gtest(driver_conversions_test test/unit/conversions_test.cpp)
   target_link_libraries(driver_conversions_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_conversions_test SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_conversions_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
   target_compile_definitions(driver_conversions_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  catkin_add_gtest(driver_fuzz_corpus_test test/unit/fuzz_corpus_test.cpp test/fuzz/fuzz_targets.cpp)
-  target_link_libraries(driver_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  # AR.Drone 1.0: the node against a loopback peer (until the emulator speaks 1.0).
-  add_rostest_gtest(driver_model1_rostest test/ros/driver_model1.test test/ros/driver_model1_rostest.cpp)
-  target_link_libraries(driver_model1_rostest ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
-  target_include_directories(driver_model1_rostest SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_compile_options(driver_model1_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  add_dependencies(driver_model1_rostest ${PROJECT_NAME}_node)
 
   # The driver against the real emulator (a test dependency only: the emulator never uses the driver).
   find_package(ardrone_emulator REQUIRED)
@@ -173,8 +163,9 @@ if(CATKIN_ENABLE_TESTING)
   # The same in model 1 (an AR.Drone 1.0: UVLC video over UDP, 176x144 bottom images).
   add_rostest(test/emulator/emulator_model1.test DEPENDENCIES ${PROJECT_NAME}_node)
 
-  # The node against the emulator in the test process, with its fault injection.
-  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp)
+  # The node against the emulator in the test process, with its fault injection; a second node in
+  # model 1 against the emulator as an AR.Drone 1.0.
+  add_rostest_gtest(driver_rostest test/ros/driver.test test/ros/driver_rostest.cpp test/ros/driver_model1_rostest.cpp)
   target_link_libraries(driver_rostest ${ardrone_emulator_LIBRARIES} ${catkin_LIBRARIES} gtest_main)
   target_include_directories(driver_rostest SYSTEM PRIVATE ${ardrone_emulator_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
   target_compile_options(driver_rostest PRIVATE ${ARDRONE_DRIVER_WARNINGS})
@@ -203,25 +194,3 @@ target_compile_options(bench_uvlc PRIVATE ${ARDRONE_DRIVER_WARNINGS})
 target_include_directories(bench_uvlc SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
 target_compile_definitions(bench_uvlc PRIVATE ARDRONE_DRIVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 install(TARGETS bench_uvlc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(driver_uvlc_codec_test test/unit/uvlc_codec_test.cpp)
-  target_link_libraries(driver_uvlc_codec_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_codec_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_codec_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_uvlc_codec_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-endif()
-
-if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(driver_uvlc_fuzz_corpus_test test/unit/uvlc_fuzz_corpus_test.cpp test/fuzz/uvlc_fuzz_target.cpp)
-  target_link_libraries(driver_uvlc_fuzz_corpus_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_fuzz_corpus_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_fuzz_corpus_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-  target_compile_definitions(driver_uvlc_fuzz_corpus_test PRIVATE ARDRONE_DRIVER_TEST_DATA="${ARDRONE_DRIVER_TEST_DATA}")
-
-  # Opens UDP sockets on 127.0.0.1 (ephemeral ports).
-  catkin_add_gtest(driver_uvlc_video_link_test test/unit/uvlc_video_link_test.cpp)
-  target_link_libraries(driver_uvlc_video_link_test ${PROJECT_NAME}_core gtest_main)
-  target_compile_options(driver_uvlc_video_link_test PRIVATE ${ARDRONE_DRIVER_WARNINGS})
-  target_include_directories(driver_uvlc_video_link_test SYSTEM PRIVATE ${ARDRONE_DRIVER_CORE_INCLUDES})
-endif()
