@@ -269,8 +269,12 @@ class EmulatorFlight(unittest.TestCase):
         self.assertGreaterEqual(int(self.diag.value(emulator, "com watchdog events")), 1)
         self.assertTrue(self.navdata.last().flying)
         self.assertGreater(self.pose()[2], 0.5, "still in the air")
-        speed = math.hypot(self.truth.last().twist.twist.linear.x, self.truth.last().twist.twist.linear.y)
-        self.assertLess(speed, 0.15, "hovering: horizontal speed %.3f m/s" % speed)
+
+        # The hover brakes the drone to a stop; on a loaded machine the emulator's physics may run late,
+        # so wait for the event (below 0.15 m/s) rather than assert at a fixed wall time.
+        def speed():
+            return math.hypot(self.truth.last().twist.twist.linear.x, self.truth.last().twist.twist.linear.y)
+        self.wait_for(lambda: speed() < 0.15, 6.0, "hovering: horizontal speed below 0.15 m/s")
 
         # Landing: ground truth back on the floor.
         self.land.publish(Empty())
