@@ -121,11 +121,19 @@ struct Extraction
   double cpu_s = 0.0;  // the worker's CPU time on this frame
 };
 
+// What the workers make of a frame besides its features: the localizer's frame, the mapper's feature set and
+// the texture map's RGB image (each only when that consumer runs).
+struct Conversions
+{
+  bool localizer = true;
+  bool mapper = true;
+};
+
 // A fixed pool of workers, each with its own extractor (OpenCV's detectors are not shared between threads).
 class ExtractorPool
 {
 public:
-  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask, bool convert)
+  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask, Conversions convert)
       : convert_(convert)
   {
     for (int i = 0; i < threads; ++i)
@@ -148,7 +156,7 @@ public:
   }
   std::shared_future<Extraction> submit(const sensor_msgs::ImageConstPtr& image)
   {
-    const bool convert = convert_;
+    const Conversions convert = convert_;
     auto job = std::make_shared<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>(
         [image, convert](visual_map::FeatureExtractor& ex) { return extract(ex, image, convert); });
     std::shared_future<Extraction> f = job->get_future().share();
@@ -161,7 +169,8 @@ public:
   }
 
 private:
-  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg, bool convert)
+  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg,
+                            Conversions convert)
   {
     Extraction out;
     CpuScope cpu(&out.cpu_s);
@@ -180,15 +189,15 @@ private:
     visual_map::FrameFeatureSet features;
     out.status = ex.extract(image->image, &features, bgr);
     out.keypoints = features.keypoints.size();
-    if (!convert || out.status != visual_map::ExtractStatus::kOk)
+    if (!(convert.localizer || convert.mapper) || out.status != visual_map::ExtractStatus::kOk)
       return out;
-    if (bgr)
+    if (convert.mapper && bgr)
     {
       cv::cvtColor(image->image, out.rgb, cv::COLOR_BGR2RGB);
       out.rgb_ok = true;
     }
-    else if (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
-             msg->encoding == sensor_msgs::image_encodings::MONO8)
+    else if (convert.mapper && (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
+                                msg->encoding == sensor_msgs::image_encodings::MONO8))
     {
       out.rgb = image->image;  // shares the message's buffer, which the job holds
       out.rgb_ok = true;
@@ -197,8 +206,10 @@ private:
     out.height_px = out.rgb.rows > 0 ? out.rgb.rows : static_cast<int>(msg->height);
     const ardrone_msgs::FrameFeaturesPtr fmsg =
         visual_map::ros_conversions::toMsg(features, msg->header, out.width_px, out.height_px);
-    out.frame_ok = localizer::fromMsg(*fmsg, &out.frame, &out.frame_why);
-    out.features_ok = visual_map::ros_conversions::fromMsg(*fmsg, &out.features, &out.layout, &out.features_why);
+    if (convert.localizer)
+      out.frame_ok = localizer::fromMsg(*fmsg, &out.frame, &out.frame_why);
+    if (convert.mapper)
+      out.features_ok = visual_map::ros_conversions::fromMsg(*fmsg, &out.features, &out.layout, &out.features_why);
     return out;
   }
   void run(visual_map::FeatureExtractor& ex)
@@ -217,7 +228,7 @@ private:
       (*job)(ex);
     }
   }
-  bool convert_;
+  Conversions convert_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<std::shared_ptr<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>> jobs_;
@@ -421,7 +432,9 @@ std::string OfflineSummary::json() const
     }
     j << "}";
   };
-  j << "{\n  \"messages\": " << messages << ",\n  \"out_of_order_dropped\": ";
+  j << "{\n  \"localization\": " << (localization ? "true" : "false")
+    << ",\n  \"mapping\": " << (mapping ? "true" : "false") << ",\n  \"messages\": " << messages
+    << ",\n  \"out_of_order_dropped\": ";
   counts(out_of_order);
   j << ",\n  \"frames\": " << frames << ",\n  \"frames_refused\": " << frames_refused
     << ",\n  \"keypoints\": " << keypoints << ",\n  \"texture_frames\": " << texture_frames
@@ -501,6 +514,12 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     throw OfflineError(kExitUsage, std::string("configuration in '") + cfg + "': " + e.what());
   }
   ekf_cfg.node.localization = o.localization;
+  // As the launch files do: localization off runs no localizer at all, and with mapping off too the camera
+  // pipeline does not run (dead reckoning: the frames are not even read).
+  const bool mapping_on = o.mapping && map_params.mapping;
+  const bool camera_needed = o.extract_only || o.localization || mapping_on;
+  sum.localization = o.localization && !o.extract_only;
+  sum.mapping = mapping_on && !o.extract_only;
 
   cv::Mat mask;
   if (!ex_params.mask_file.empty())
@@ -530,11 +549,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   try
   {
     rosbag::View images(bag, rosbag::TopicQuery(kImage));
-    total_frames = images.size();
-    if (total_frames == 0)
+    total_frames = camera_needed ? images.size() : 0;
+    if (camera_needed && total_frames == 0)
       throw OfflineError(kExitNoImages, "bag '" + o.bag + "' has no " + kImage +
                                             " messages: nothing to map or localize (record it with images:=true)");
-    if (!o.extract_only)
+    if (camera_needed && !o.extract_only)
     {
       rosbag::View info(bag, rosbag::TopicQuery(kCameraInfo));
       if (info.size() == 0)
@@ -581,7 +600,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     ardrone_ekf::EkfParams p = ekf_cfg.ekf;
     p.fuse_pose = ekf_cfg.ekf.fuse_pose && ekf_cfg.node.localization;
     ekf = std::make_unique<ardrone_ekf::Estimator>(p);
-    loc = std::make_unique<localizer::Localizer>(loc_cfg.core);
+    if (o.localization)
+      loc = std::make_unique<localizer::Localizer>(loc_cfg.core);
   }
   catch (const std::exception& e)
   {
@@ -608,11 +628,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     std_msgs::Header h;
     h.frame_id = map_params.map_frame;
     std::string why;
-    if (features.size() > 0 &&
+    if (o.localization && features.size() > 0 &&
         !localizer::mergeCells(*visual_map::ros_conversions::toMsg(features, nullptr, h), &loc_map, &why))
       throw OfflineError(kExitUsage, "--map: feature cells refused by the localizer: " + why);
   }
-  bool mapping = o.mapping && map_params.mapping;
+  bool mapping = mapping_on;
 
   // Output bag: the given one, or a temporary one for the metrics.
   fs::create_directories(o.out_dir, ec);
@@ -727,31 +747,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     return T->matrix().allFinite();
   };
 
-  auto processFrame = [&](Pending& p)
+  // The localizer on a frame, against the cells mapped from the earlier frames; a fix is fused at once.
+  auto localizeFrame =
+      [&](const Extraction& x, const sensor_msgs::Image& img, bool have_pose, const ardrone_ekf::FilterState& state)
   {
-    const Extraction& x = p.extraction.get();
-    cpu["extraction"] += x.cpu_s;
-    ++sum.frames;
-    if (x.status != visual_map::ExtractStatus::kOk)
-    {
-      ++sum.frames_refused;
-      return;
-    }
-    sum.keypoints += x.keypoints;
-    if (o.extract_only)
-      return;
-    const sensor_msgs::ImageConstPtr image = p.image;
-    const sensor_msgs::Image& img = *image;
     const double stamp = img.header.stamp.toSec();
-    Eigen::Isometry3d T_map_camera;
-    ardrone_ekf::FilterState state;
-    bool have_pose = false;
-    {
-      CpuScope c(cpu_ekf);
-      have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
-    }
-
-    // The localizer, against the cells mapped from the earlier frames.
     ++sum.localizer_frames;
     localizer::LocalizationOutcome lo;
     localizer::PoseEstimate estimate;
@@ -800,7 +800,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       ++sum.fixes;
       geometry_msgs::PoseWithCovarianceStamped pose =
           localizer::toPoseMsg(lo, estimate, img.header.stamp, loc_cfg.node.map_frame);
-      if (o.localization && pose.header.frame_id == ekf_cfg.node.map_frame)
+      if (pose.header.frame_id == ekf_cfg.node.map_frame)
       {
         CpuScope c(cpu_ekf);
         const ardrone_ekf::ProcessResult r = ekf->process(ardrone_ekf::fromMsg(pose));
@@ -811,6 +811,34 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     }
     write("/localizer/result", stamp,
           localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
+  };
+
+  auto processFrame = [&](Pending& p)
+  {
+    const Extraction& x = p.extraction.get();
+    cpu["extraction"] += x.cpu_s;
+    ++sum.frames;
+    if (x.status != visual_map::ExtractStatus::kOk)
+    {
+      ++sum.frames_refused;
+      return;
+    }
+    sum.keypoints += x.keypoints;
+    if (o.extract_only)
+      return;
+    const sensor_msgs::ImageConstPtr image = p.image;
+    const sensor_msgs::Image& img = *image;
+    const double stamp = img.header.stamp.toSec();
+    Eigen::Isometry3d T_map_camera;
+    ardrone_ekf::FilterState state;
+    bool have_pose = false;
+    {
+      CpuScope c(cpu_ekf);
+      have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
+    }
+
+    if (o.localization)
+      localizeFrame(x, img, have_pose, state);
 
     // The maps (the mapper node's checks and order).
     if (!mapping)
@@ -860,7 +888,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       return skip("descriptor_mismatch");
     }
     ++sum.feature_frames;
-    if (!changed.empty())
+    if (o.localization && !changed.empty())
     {
       std_msgs::Header h;
       h.stamp = img.header.stamp;
@@ -938,7 +966,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       }
       visual_map::CameraIntrinsics in;
       std::string why;
-      if (localizer::fromMsg(*p.info, &in, &why) &&
+      if (o.localization && localizer::fromMsg(*p.info, &in, &why) &&
           !(have_intrinsics && in.fx == intrinsics.fx && in.fy == intrinsics.fy && in.cx == intrinsics.cx &&
             in.cy == intrinsics.cy && in.distortion == intrinsics.distortion && in.width_px == intrinsics.width_px &&
             in.height_px == intrinsics.height_px) &&
@@ -981,12 +1009,17 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double last_emitted = -std::numeric_limits<double>::infinity();
   double newest_bag_time = -std::numeric_limits<double>::infinity();
   std::uint64_t order = 0;
-  std::vector<std::string> topics = {kImage, kCameraInfo};
+  std::vector<std::string> topics;
+  if (camera_needed)
+    topics = {kImage, kCameraInfo};
   if (!o.extract_only)
     topics.insert(topics.end(), {kImu, kVelocity, kSonar, kTruth, kStatus});
   try
   {
-    ExtractorPool pool(threads, ex_params.extractor, mask, !o.extract_only);
+    Conversions convert;
+    convert.localizer = o.localization && !o.extract_only;
+    convert.mapper = mapping_on && !o.extract_only;
+    ExtractorPool pool(camera_needed ? threads : 0, ex_params.extractor, mask, convert);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
     auto it = view.begin();
     // Read-ahead (extraction submitted as frames are read), decoupled from the reorder rule below so that
@@ -1139,7 +1172,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (o.extract_only)
     return sum;
-  if (sum.frames == sum.frames_refused)
+  if (camera_needed && sum.frames == sum.frames_refused)
   {
     cleanup_bag();
     throw OfflineError(kExitNoImages, "no camera image of '" + o.bag + "' could be used (" +
@@ -1182,7 +1215,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     const std::string summary_path = (fs::path(est_bag_path).parent_path() / "run_summary.json").string();
     {
       std::ofstream summary(summary_path);
-      summary << "{\"outcome\": \"offline\", \"pipeline\": {\"reporting_nodes\": 1, \"clean\": true, "
+      summary << "{\"outcome\": \"offline\", \"localization\": " << (o.localization ? "true" : "false")
+              << ", \"pipeline\": {\"reporting_nodes\": 1, \"clean\": true, "
                  "\"frames_dropped\": 0, \"frames_late\": 0, \"nodes\": {\"offline_process\": "
                  "{\"frames_dropped\": 0, \"frames_late\": 0}}}}\n";
     }

@@ -22,7 +22,7 @@ struct OfflineOptions
   std::string config_dir;         // ekf.yaml, visual_map.yaml, localizer.yaml, frames.yaml
   std::string map_dir;            // map directory loaded at start ("" = start empty)
   bool mapping = true;            // update the maps (from the start)
-  bool localization = true;       // the EKF fuses the localizer's fixes
+  bool localization = true;       // the localizer runs and the EKF fuses its fixes (off: no localizer at all)
   std::string output_bag;         // estimates for rviz ("" = none; a temporary one is used for the metrics)
   int rounds = 1;                 // rounds of the flight (metrics per round; mapping switch)
   int mapping_rounds = 1;         // mapping off once this many rounds are flown (0 = never), as sim.launch
@@ -61,6 +61,8 @@ constexpr int kExitMetrics = 6;     // maps written, metrics failed
 
 struct OfflineSummary
 {
+  bool localization = true;  // the localizer ran and its fixes were fused (off: not run at all)
+  bool mapping = true;       // the maps were updated from the start
   std::uint64_t messages = 0;
   std::map<std::string, std::uint64_t> out_of_order;  // per topic: header stamp older than the last one processed
   std::uint64_t frames = 0;                           // images processed

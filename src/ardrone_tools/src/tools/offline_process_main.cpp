@@ -138,12 +138,15 @@ int main(int argc, char** argv)
                 (unsigned long)s.frames,                                                 // NOLINT
                 (unsigned long)s.frames_refused, (unsigned long)s.keypoints, s.wall_s);  // NOLINT
     if (!o.extract_only)
-      std::printf(
-          " for %.1f s of flight (%.1fx real time); %lu fixes (%lu fused), %lu cells, %lu tiles, "
-          "%lu out-of-order dropped",
-          flight, s.wall_s > 0.0 ? flight / s.wall_s : 0.0, (unsigned long)s.fixes,      // NOLINT
-          (unsigned long)s.fixes_fused, (unsigned long)s.cells, (unsigned long)s.tiles,  // NOLINT
-          (unsigned long)late);                                                          // NOLINT
+    {
+      std::printf(" for %.1f s of flight (%.1fx real time); ", flight, s.wall_s > 0.0 ? flight / s.wall_s : 0.0);
+      if (s.localization)
+        std::printf("%lu fixes (%lu fused), ", (unsigned long)s.fixes, (unsigned long)s.fixes_fused);  // NOLINT
+      else
+        std::printf("localization off (no localizer), ");
+      std::printf("%lu cells, %lu tiles%s, %lu out-of-order dropped", (unsigned long)s.cells,       // NOLINT
+                  (unsigned long)s.tiles, s.mapping ? "" : " (mapping off)", (unsigned long)late);  // NOLINT
+    }
     std::printf("\n");
     std::printf("offline_process: CPU s by stage:");
     for (const auto& kv : s.cpu_s)

@@ -15,6 +15,7 @@
 #include <geometry_msgs/TwistWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
@@ -243,5 +244,53 @@ TEST(OfflineProcessor, OutOfOrderStampsAreCountedAndDropped)
   EXPECT_EQ(s.out_of_order["/ardrone/bottom/image_raw"], 4u);
   EXPECT_EQ(s.frames, 43u);
   EXPECT_GT(s.cells, 100u);
+  fs::remove_all(dir);
+}
+
+// Localization off runs no localizer at all (as the launch files do not start it): no localizer frame, no
+// /localizer/* message, and the outputs say so. With mapping off too the camera pipeline does not run: a bag
+// without images is then fine (dead reckoning).
+TEST(OfflineProcessor, LocalizationOffRunsNoLocalizer)
+{
+  const std::string dir = tempDir("locoff");
+  writeBag(dir + "/in.bag", BagSpec{2.0, true, false});
+  std::ostringstream log;
+  ardrone_tools::OfflineOptions o = options(dir + "/in.bag", dir + "/off");
+  o.localization = false;
+  o.output_bag = dir + "/off_estimates.bag";
+  o.metrics_command = "true";  // round_errors itself is run by the other cases
+  ardrone_tools::OfflineSummary s;
+  ASSERT_NO_THROW(s = ardrone_tools::runOffline(o, log)) << log.str();
+  EXPECT_FALSE(s.localization);
+  EXPECT_TRUE(s.mapping);
+  EXPECT_EQ(s.frames, 31u);
+  EXPECT_EQ(s.localizer_frames, 0u);
+  EXPECT_EQ(s.fixes, 0u);
+  EXPECT_EQ(s.cpu_s["localizer"], 0.0);
+  EXPECT_GT(s.cells, 50u);  // mapping still runs
+  std::map<std::string, int> topics;
+  {
+    rosbag::Bag bag(dir + "/off_estimates.bag");
+    for (const rosbag::MessageInstance& m : rosbag::View(bag))
+      ++topics[m.getTopic()];
+  }
+  EXPECT_GT(topics["/ardrone_ekf/odometry"], 100);
+  EXPECT_EQ(topics.count("/localizer/result"), 0u);
+  EXPECT_EQ(topics.count("/localizer/pose"), 0u);
+  const auto files = filesUnder(dir + "/off");
+  EXPECT_NE(files.at("offline_summary.json").find("\"localization\": false"), std::string::npos);
+  EXPECT_NE(files.at("run_summary.json").find("\"localization\": false"), std::string::npos);
+
+  // Dead reckoning: no localizer, no maps, no frame read; a bag without images is fine.
+  writeBag(dir + "/noimages.bag", BagSpec{1.0, false, false});
+  o = options(dir + "/noimages.bag", dir + "/dr");
+  o.localization = false;
+  o.mapping = false;
+  o.metrics_command = "true";
+  ASSERT_NO_THROW(s = ardrone_tools::runOffline(o, log)) << log.str();
+  EXPECT_EQ(s.frames, 0u);
+  EXPECT_EQ(s.cells, 0u);
+  EXPECT_GT(s.odometry, 100u);
+  EXPECT_TRUE(fs::exists(dir + "/dr/offline_summary.json"));
   fs::remove_all(dir);
 }
