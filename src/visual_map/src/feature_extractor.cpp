@@ -113,6 +113,17 @@ cv::Mat FeatureExtractor::maskFor(const cv::Size& size) const
   return mask;
 }
 
+bool FeatureExtractor::sameInOnePass(const cv::Mat& grey, const cv::Mat& mask, std::vector<cv::KeyPoint>* keypoints,
+                                     cv::Mat* descriptors) const
+{
+  detector_->detectAndCompute(grey, mask, *keypoints, *descriptors);
+  if (keypoints->empty() || static_cast<int>(keypoints->size()) > params_.max_keypoints || descriptors->empty())
+    return false;
+  // Octave -1 (the upsampled image) is stored as 255 in the low byte of KeyPoint::octave.
+  return std::any_of(keypoints->begin(), keypoints->end(),
+                     [](const cv::KeyPoint& k) { return (k.octave & 255) == 255; });
+}
+
 ExtractStatus FeatureExtractor::extract(const cv::Mat& image, FrameFeatureSet* out, bool bgr) const
 {
   out->type = params_.type;
@@ -134,13 +145,22 @@ ExtractStatus FeatureExtractor::extract(const cv::Mat& image, FrameFeatureSet* o
     cv::cvtColor(image, grey, bgr ? cv::COLOR_BGRA2GRAY : cv::COLOR_RGBA2GRAY);
 
   std::vector<cv::KeyPoint> keypoints;
-  detector_->detect(grey, keypoints, maskFor(grey.size()));
+  cv::Mat descriptors;
+  const cv::Mat mask = maskFor(grey.size());
+  if (params_.type == DetectorType::kSift && sameInOnePass(grey, mask, &keypoints, &descriptors))
+  {
+    out->keypoints = std::move(keypoints);
+    out->descriptors = descriptors;
+    return ExtractStatus::kOk;
+  }
+  descriptors.release();
+  if (params_.type != DetectorType::kSift)  // SIFT's keypoints are already there
+    detector_->detect(grey, keypoints, mask);
   cv::KeyPointsFilter::retainBest(keypoints, params_.max_keypoints);
   if (static_cast<int>(keypoints.size()) > params_.max_keypoints)
     keypoints.resize(params_.max_keypoints);
   if (keypoints.empty())
     return ExtractStatus::kOk;
-  cv::Mat descriptors;
   detector_->compute(grey, keypoints, descriptors);
   out->keypoints = std::move(keypoints);
   if (!descriptors.empty())

@@ -84,6 +84,12 @@ public:
 
 private:
   cv::Mat maskFor(const cv::Size& size) const;
+  // SIFT's keypoints and descriptors from one scale space (detectAndCompute), true when they are what
+  // detect() then compute() give bit for bit: when at least one keypoint lies on the upsampled octave -1
+  // (compute() on given keypoints starts its scale space at octave 0 otherwise) and the budget is not
+  // exceeded (ties). Otherwise *keypoints holds detect()'s keypoints, for compute() to describe.
+  bool sameInOnePass(const cv::Mat& grey, const cv::Mat& mask, std::vector<cv::KeyPoint>* keypoints,
+                     cv::Mat* descriptors) const;
 
   ExtractorParams params_;
   cv::Ptr<cv::Feature2D> detector_;

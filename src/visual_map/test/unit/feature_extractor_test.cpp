@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sample_calibrations.h"
@@ -121,6 +123,59 @@ TEST(FeatureExtractor, MaskAndBorderRestrictKeypoints)
   ASSERT_FALSE(out.keypoints.empty());
   for (const auto& k : out.keypoints)
     EXPECT_LT(k.pt.x, 161.0f);
+}
+
+// SIFT is extracted in one pass where that gives detect() then compute()'s features bit for bit, and in two
+// otherwise: frames without a keypoint on the upsampled octave (a blurred floor) and budgets cut among ties.
+TEST(FeatureExtractor, SiftFeaturesAreThoseOfDetectThenCompute)
+{
+  int without_octave_minus_1 = 0, with_octave_minus_1 = 0;
+  for (const int budget : {300, 20})
+    for (const double blur : {0.0, 2.5, 6.0})
+      for (const cv::Size size : {cv::Size(176, 144), cv::Size(320, 240)})
+      {
+        cv::Mat img = frame(size.width, size.height);
+        if (blur > 0.0)
+          cv::GaussianBlur(img, img, cv::Size(), blur);
+        ExtractorParams p;
+        p.max_keypoints = budget;
+        FrameFeatureSet out;
+        ASSERT_EQ(FeatureExtractor(p).extract(img, &out), ExtractStatus::kOk);
+        cv::Mat grey;
+        if (img.channels() == 3)
+          cv::cvtColor(img, grey, cv::COLOR_RGB2GRAY);
+        else
+          grey = img;
+        cv::Ptr<cv::SIFT> sift = cv::SIFT::create(budget, 3, p.sift_contrast_threshold);
+        std::vector<cv::KeyPoint> kps;
+        sift->detect(grey, kps);
+        cv::KeyPointsFilter::retainBest(kps, budget);
+        if (static_cast<int>(kps.size()) > budget)
+          kps.resize(budget);
+        cv::Mat desc;
+        if (!kps.empty())
+          sift->compute(grey, kps, desc);
+        const bool minus1 =
+            std::any_of(kps.begin(), kps.end(), [](const cv::KeyPoint& k) { return (k.octave & 255) == 255; });
+        ++(minus1 ? with_octave_minus_1 : without_octave_minus_1);
+        ASSERT_EQ(out.keypoints.size(), kps.size()) << size << " blur " << blur << " budget " << budget;
+        for (std::size_t i = 0; i < kps.size(); ++i)
+        {
+          EXPECT_EQ(out.keypoints[i].pt, kps[i].pt);
+          EXPECT_EQ(out.keypoints[i].size, kps[i].size);
+          EXPECT_EQ(out.keypoints[i].angle, kps[i].angle);
+          EXPECT_EQ(out.keypoints[i].response, kps[i].response);
+          EXPECT_EQ(out.keypoints[i].octave, kps[i].octave);
+        }
+        if (kps.empty())
+          continue;
+        ASSERT_EQ(out.descriptors.size(), desc.size());
+        ASSERT_EQ(out.descriptors.type(), desc.type());
+        EXPECT_EQ(cv::norm(out.descriptors, desc, cv::NORM_INF), 0.0)
+            << size << " blur " << blur << " budget " << budget;
+      }
+  EXPECT_GT(with_octave_minus_1, 0);
+  EXPECT_GT(without_octave_minus_1, 0);  // the two-pass case is exercised
 }
 
 TEST(FeatureExtractor, BadImagesAreRefusedOrEmpty)
