@@ -73,6 +73,27 @@ constexpr char kImage[] = "/ardrone/bottom/image_raw";
 constexpr char kCameraInfo[] = "/ardrone/bottom/camera_info";
 constexpr char kTruth[] = "/ground_truth/odometry";
 constexpr char kStatus[] = "/autopilot/status";
+// The topics read, as indices (per-topic state in arrays, no string per message).
+enum Topic : int
+{
+  kTopicImage,
+  kTopicCameraInfo,
+  kTopicImu,
+  kTopicVelocity,
+  kTopicSonar,
+  kTopicTruth,
+  kTopicStatus,
+  kTopics
+};
+constexpr const char* kTopicNames[kTopics] = {kImage, kCameraInfo, kImu, kVelocity, kSonar, kTruth, kStatus};
+
+int topicOf(const std::string& name)
+{
+  for (int i = 0; i < kTopics; ++i)
+    if (name == kTopicNames[i])
+      return i;
+  return kTopics;
+}
 
 // CPU time of the calling thread (s): what each stage costs, whatever the machine's load.
 double threadCpuS()
@@ -238,11 +259,17 @@ private:
 
 // A single thread running posted work strictly in the order it was posted (the texture and elevation maps,
 // writing the estimates bag): off the estimator's critical path, and as deterministic as running it inline.
-// At most `capacity` items wait; post() blocks beyond that. The first exception is rethrown by finish().
+// Work is handed over in batches of kBatch items (one lock and one wake-up per batch, not per message); at
+// most `capacity` items wait; post() blocks beyond that. The first exception is rethrown by finish().
 class OrderedSink
 {
 public:
-  explicit OrderedSink(std::size_t capacity) : capacity_(capacity), thread_([this] { run(); }) {}
+  static constexpr std::size_t kBatch = 64;
+  explicit OrderedSink(std::size_t capacity)
+      : capacity_batches_(std::max<std::size_t>(1, capacity / kBatch)), thread_([this] { run(); })
+  {
+    batch_.reserve(kBatch);
+  }
   ~OrderedSink()
   {
     try
@@ -257,14 +284,14 @@ public:
   OrderedSink& operator=(const OrderedSink&) = delete;
   void post(std::function<void()> work)
   {
-    std::unique_lock<std::mutex> lock(mutex_);
-    not_full_.wait(lock, [this] { return queue_.size() < capacity_; });
-    queue_.push_back(std::move(work));
-    not_empty_.notify_one();
+    batch_.push_back(std::move(work));
+    if (batch_.size() >= kBatch)
+      flush();
   }
   // Runs what is queued, stops the thread, rethrows the first failure.
   void finish()
   {
+    flush();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
@@ -285,11 +312,25 @@ public:
   }
 
 private:
+  void flush()
+  {
+    if (batch_.empty())
+      return;
+    std::vector<std::function<void()>> next;
+    next.reserve(kBatch);
+    std::swap(next, batch_);
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      not_full_.wait(lock, [this] { return queue_.size() < capacity_batches_; });
+      queue_.push_back(std::move(next));
+    }
+    not_empty_.notify_one();
+  }
   void run()
   {
     for (;;)
     {
-      std::function<void()> work;
+      std::vector<std::function<void()>> work;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         not_empty_.wait(lock, [this] { return stop_ || !queue_.empty(); });
@@ -297,26 +338,30 @@ private:
           break;
         work = std::move(queue_.front());
         queue_.pop_front();
-        not_full_.notify_one();
       }
-      if (error_)
-        continue;  // drain without running: the run fails anyway
-      try
+      not_full_.notify_one();
+      for (std::function<void()>& w : work)
       {
-        work();
-      }
-      catch (...)
-      {
-        error_ = std::current_exception();
+        if (error_)
+          break;  // drain without running: the run fails anyway
+        try
+        {
+          w();
+        }
+        catch (...)
+        {
+          error_ = std::current_exception();
+        }
       }
     }
     cpu_s_ = threadCpuS();
   }
-  std::size_t capacity_;
+  std::size_t capacity_batches_;
+  std::vector<std::function<void()>> batch_;  // the poster's, not yet handed over
   std::mutex mutex_;
   std::condition_variable not_empty_;
   std::condition_variable not_full_;
-  std::deque<std::function<void()>> queue_;
+  std::deque<std::vector<std::function<void()>>> queue_;
   bool stop_ = false;
   std::exception_ptr error_;
   double cpu_s_ = 0.0;
@@ -328,7 +373,7 @@ struct Pending
 {
   double stamp_s = 0.0;
   std::uint64_t order = 0;  // read order: ties keep the bag's order
-  std::string topic;
+  int topic = kTopics;
   ros::Time bag_time;
   sensor_msgs::ImuConstPtr imu;
   geometry_msgs::TwistWithCovarianceStampedConstPtr velocity;
@@ -385,6 +430,15 @@ std::string formatDuration(double s)
   const int64_t t = std::llround(std::max(0.0, s));
   std::snprintf(buf, sizeof(buf), "%dm%02ds", static_cast<int>(t / 60), static_cast<int>(t % 60));
   return buf;
+}
+
+// `name` in the directory of the running executable (offline_process and round_errors are both installed in
+// lib/ardrone_tools/), "" when that directory is unknown.
+std::string besideExecutable(const std::string& name)
+{
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : (self.parent_path() / name).string();
 }
 
 // Runs argv (no shell); returns its exit status, -1 if it could not be started.
@@ -675,7 +729,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   visual_map::CameraIntrinsics intrinsics;
   double last_published_s = -1.0;
   double next_publish_s = -1.0;
-  std::map<std::string, double> last_stamp;
+  std::array<double, kTopics> last_stamp;  // per topic, of the last message processed
+  last_stamp.fill(-std::numeric_limits<double>::infinity());
   int status_total = 0;
   const bool tty = o.progress && isatty(STDERR_FILENO);
   auto last_progress = std::chrono::steady_clock::now();
@@ -690,6 +745,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double* cpu_localizer = &cpu["localizer"];
   double* cpu_features = &cpu["feature_map"];
   double* cpu_post = &cpu["post"];
+  // The estimates bag's topics, alive as long as the sink that writes them.
+  const std::string out_odometry = "/ardrone_ekf/odometry", out_pose = "/localizer/pose",
+                    out_result = "/localizer/result", out_truth = kTruth, out_status = kStatus;
   OrderedSink sink(1024);
   auto stopSink = [&sink]()
   {
@@ -708,8 +766,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     CpuScope c(cpu_post);
     ros::Time t;
     t.fromSec(std::max(stamp_s, 1e-6));
-    sink.post([&out, topic, t, m = std::move(msg)] { out.write(topic, t, m); });
+    sink.post([&out, topic = &topic, t, m = std::move(msg)] { out.write(*topic, t, m); });
   };
+
   auto publishOdometry = [&]()
   {
     if (!ekf->started())
@@ -734,7 +793,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       CpuScope c(cpu_ekf);
       odom = ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov);
     }
-    write("/ardrone_ekf/odometry", t, std::move(odom));
+    write(out_odometry, t, std::move(odom));
     ++sum.odometry;
   };
   auto poseAt = [&](double stamp_s, const Eigen::Isometry3d& T_base_sensor, Eigen::Isometry3d* T,
@@ -807,9 +866,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
           ++sum.fixes_fused;
       }
-      write("/localizer/pose", stamp, std::move(pose));
+      write(out_pose, stamp, std::move(pose));
     }
-    write("/localizer/result", stamp,
+    write(out_result, stamp,
           localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
   };
 
@@ -979,11 +1038,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     else if (p.truth)
     {
       sum.has_truth = true;
-      write(kTruth, p.stamp_s, p.truth);
+      write(out_truth, p.stamp_s, p.truth);
     }
     else if (p.status)
     {
-      write(kStatus, p.stamp_s, p.status);
+      write(out_status, p.stamp_s, p.status);
       // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
       const std::string& s = p.status->data;
       const std::size_t at = s.find("target ");
@@ -1032,23 +1091,24 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       {
         const rosbag::MessageInstance& m = *it;
         auto p = std::make_shared<Pending>();
-        p->topic = m.getTopic();
+        p->topic = topicOf(m.getTopic());
         p->bag_time = m.getTime();
         p->order = order++;
         bool ok = true;
-        if (p->topic == kImage && (p->image = m.instantiate<sensor_msgs::Image>()))
+        if (p->topic == kTopicImage && (p->image = m.instantiate<sensor_msgs::Image>()))
           p->stamp_s = p->image->header.stamp.toSec();
-        else if (p->topic == kImu && (p->imu = m.instantiate<sensor_msgs::Imu>()))
+        else if (p->topic == kTopicImu && (p->imu = m.instantiate<sensor_msgs::Imu>()))
           p->stamp_s = p->imu->header.stamp.toSec();
-        else if (p->topic == kVelocity && (p->velocity = m.instantiate<geometry_msgs::TwistWithCovarianceStamped>()))
+        else if (p->topic == kTopicVelocity &&
+                 (p->velocity = m.instantiate<geometry_msgs::TwistWithCovarianceStamped>()))
           p->stamp_s = p->velocity->header.stamp.toSec();
-        else if (p->topic == kSonar && (p->sonar = m.instantiate<sensor_msgs::Range>()))
+        else if (p->topic == kTopicSonar && (p->sonar = m.instantiate<sensor_msgs::Range>()))
           p->stamp_s = p->sonar->header.stamp.toSec();
-        else if (p->topic == kCameraInfo && (p->info = m.instantiate<sensor_msgs::CameraInfo>()))
+        else if (p->topic == kTopicCameraInfo && (p->info = m.instantiate<sensor_msgs::CameraInfo>()))
           p->stamp_s = p->info->header.stamp.toSec();
-        else if (p->topic == kTruth && (p->truth = m.instantiate<nav_msgs::Odometry>()))
+        else if (p->topic == kTopicTruth && (p->truth = m.instantiate<nav_msgs::Odometry>()))
           p->stamp_s = p->truth->header.stamp.toSec();
-        else if (p->topic == kStatus && (p->status = m.instantiate<std_msgs::String>()))
+        else if (p->topic == kTopicStatus && (p->status = m.instantiate<std_msgs::String>()))
           p->stamp_s = p->bag_time.toSec();
         else
           ok = false;
@@ -1056,7 +1116,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         ++sum.messages;
         if (!ok)
         {
-          ++sum.skipped["wrong_type_" + p->topic];
+          ++sum.skipped[std::string("wrong_type_") + (p->topic < kTopics ? kTopicNames[p->topic] : "?")];
           continue;
         }
         // A camera_info without a stamp applies from the start.
@@ -1075,10 +1135,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       if (p->image)
         --images_pending;
       // Out of order: older than what this topic (or, across topics, the stream) has already delivered.
-      auto ls = last_stamp.find(p->topic);
-      if (p->stamp_s < last_emitted - 1e-9 || (ls != last_stamp.end() && p->stamp_s < ls->second))
+      if (p->stamp_s < last_emitted - 1e-9 || p->stamp_s < last_stamp[p->topic])
       {
-        ++sum.out_of_order[p->topic];
+        ++sum.out_of_order[kTopicNames[p->topic]];
         if (p->image)
           p->extraction.wait();
         return;
@@ -1221,10 +1280,12 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
                  "{\"frames_dropped\": 0, \"frames_late\": 0}}}}\n";
     }
     std::vector<std::string> argv;
-    if (o.metrics_command.empty())
-      argv = {"rosrun", "ardrone_tools", "round_errors"};
-    else
+    if (!o.metrics_command.empty())
       argv = {o.metrics_command};
+    else if (access(besideExecutable("round_errors").c_str(), X_OK) == 0)
+      argv = {besideExecutable("round_errors")};  // as rosrun finds it, without rosrun's own searching
+    else
+      argv = {"rosrun", "ardrone_tools", "round_errors"};
     const std::string metrics = o.out_dir + "/metrics.json";
     fs::remove(metrics, ec);
     argv.insert(argv.end(),
