@@ -73,6 +73,27 @@ constexpr char kImage[] = "/ardrone/bottom/image_raw";
 constexpr char kCameraInfo[] = "/ardrone/bottom/camera_info";
 constexpr char kTruth[] = "/ground_truth/odometry";
 constexpr char kStatus[] = "/autopilot/status";
+// The topics read, as indices (per-topic state in arrays, no string per message).
+enum Topic : int
+{
+  kTopicImage,
+  kTopicCameraInfo,
+  kTopicImu,
+  kTopicVelocity,
+  kTopicSonar,
+  kTopicTruth,
+  kTopicStatus,
+  kTopics
+};
+constexpr const char* kTopicNames[kTopics] = {kImage, kCameraInfo, kImu, kVelocity, kSonar, kTruth, kStatus};
+
+int topicOf(const std::string& name)
+{
+  for (int i = 0; i < kTopics; ++i)
+    if (name == kTopicNames[i])
+      return i;
+  return kTopics;
+}
 
 // CPU time of the calling thread (s): what each stage costs, whatever the machine's load.
 double threadCpuS()
@@ -121,11 +142,19 @@ struct Extraction
   double cpu_s = 0.0;  // the worker's CPU time on this frame
 };
 
+// What the workers make of a frame besides its features: the localizer's frame, the mapper's feature set and
+// the texture map's RGB image (each only when that consumer runs).
+struct Conversions
+{
+  bool localizer = true;
+  bool mapper = true;
+};
+
 // A fixed pool of workers, each with its own extractor (OpenCV's detectors are not shared between threads).
 class ExtractorPool
 {
 public:
-  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask, bool convert)
+  ExtractorPool(int threads, const visual_map::ExtractorParams& params, const cv::Mat& mask, Conversions convert)
       : convert_(convert)
   {
     for (int i = 0; i < threads; ++i)
@@ -148,7 +177,7 @@ public:
   }
   std::shared_future<Extraction> submit(const sensor_msgs::ImageConstPtr& image)
   {
-    const bool convert = convert_;
+    const Conversions convert = convert_;
     auto job = std::make_shared<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>(
         [image, convert](visual_map::FeatureExtractor& ex) { return extract(ex, image, convert); });
     std::shared_future<Extraction> f = job->get_future().share();
@@ -161,7 +190,8 @@ public:
   }
 
 private:
-  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg, bool convert)
+  static Extraction extract(visual_map::FeatureExtractor& ex, const sensor_msgs::ImageConstPtr& msg,
+                            Conversions convert)
   {
     Extraction out;
     CpuScope cpu(&out.cpu_s);
@@ -180,15 +210,15 @@ private:
     visual_map::FrameFeatureSet features;
     out.status = ex.extract(image->image, &features, bgr);
     out.keypoints = features.keypoints.size();
-    if (!convert || out.status != visual_map::ExtractStatus::kOk)
+    if (!(convert.localizer || convert.mapper) || out.status != visual_map::ExtractStatus::kOk)
       return out;
-    if (bgr)
+    if (convert.mapper && bgr)
     {
       cv::cvtColor(image->image, out.rgb, cv::COLOR_BGR2RGB);
       out.rgb_ok = true;
     }
-    else if (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
-             msg->encoding == sensor_msgs::image_encodings::MONO8)
+    else if (convert.mapper && (msg->encoding == sensor_msgs::image_encodings::RGB8 ||
+                                msg->encoding == sensor_msgs::image_encodings::MONO8))
     {
       out.rgb = image->image;  // shares the message's buffer, which the job holds
       out.rgb_ok = true;
@@ -197,8 +227,10 @@ private:
     out.height_px = out.rgb.rows > 0 ? out.rgb.rows : static_cast<int>(msg->height);
     const ardrone_msgs::FrameFeaturesPtr fmsg =
         visual_map::ros_conversions::toMsg(features, msg->header, out.width_px, out.height_px);
-    out.frame_ok = localizer::fromMsg(*fmsg, &out.frame, &out.frame_why);
-    out.features_ok = visual_map::ros_conversions::fromMsg(*fmsg, &out.features, &out.layout, &out.features_why);
+    if (convert.localizer)
+      out.frame_ok = localizer::fromMsg(*fmsg, &out.frame, &out.frame_why);
+    if (convert.mapper)
+      out.features_ok = visual_map::ros_conversions::fromMsg(*fmsg, &out.features, &out.layout, &out.features_why);
     return out;
   }
   void run(visual_map::FeatureExtractor& ex)
@@ -217,7 +249,7 @@ private:
       (*job)(ex);
     }
   }
-  bool convert_;
+  Conversions convert_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<std::shared_ptr<std::packaged_task<Extraction(visual_map::FeatureExtractor&)>>> jobs_;
@@ -227,11 +259,17 @@ private:
 
 // A single thread running posted work strictly in the order it was posted (the texture and elevation maps,
 // writing the estimates bag): off the estimator's critical path, and as deterministic as running it inline.
-// At most `capacity` items wait; post() blocks beyond that. The first exception is rethrown by finish().
+// Work is handed over in batches of kBatch items (one lock and one wake-up per batch, not per message); at
+// most `capacity` items wait; post() blocks beyond that. The first exception is rethrown by finish().
 class OrderedSink
 {
 public:
-  explicit OrderedSink(std::size_t capacity) : capacity_(capacity), thread_([this] { run(); }) {}
+  static constexpr std::size_t kBatch = 64;
+  explicit OrderedSink(std::size_t capacity)
+      : capacity_batches_(std::max<std::size_t>(1, capacity / kBatch)), thread_([this] { run(); })
+  {
+    batch_.reserve(kBatch);
+  }
   ~OrderedSink()
   {
     try
@@ -246,14 +284,14 @@ public:
   OrderedSink& operator=(const OrderedSink&) = delete;
   void post(std::function<void()> work)
   {
-    std::unique_lock<std::mutex> lock(mutex_);
-    not_full_.wait(lock, [this] { return queue_.size() < capacity_; });
-    queue_.push_back(std::move(work));
-    not_empty_.notify_one();
+    batch_.push_back(std::move(work));
+    if (batch_.size() >= kBatch)
+      flush();
   }
   // Runs what is queued, stops the thread, rethrows the first failure.
   void finish()
   {
+    flush();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
@@ -274,11 +312,25 @@ public:
   }
 
 private:
+  void flush()
+  {
+    if (batch_.empty())
+      return;
+    std::vector<std::function<void()>> next;
+    next.reserve(kBatch);
+    std::swap(next, batch_);
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      not_full_.wait(lock, [this] { return queue_.size() < capacity_batches_; });
+      queue_.push_back(std::move(next));
+    }
+    not_empty_.notify_one();
+  }
   void run()
   {
     for (;;)
     {
-      std::function<void()> work;
+      std::vector<std::function<void()>> work;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         not_empty_.wait(lock, [this] { return stop_ || !queue_.empty(); });
@@ -286,26 +338,30 @@ private:
           break;
         work = std::move(queue_.front());
         queue_.pop_front();
-        not_full_.notify_one();
       }
-      if (error_)
-        continue;  // drain without running: the run fails anyway
-      try
+      not_full_.notify_one();
+      for (std::function<void()>& w : work)
       {
-        work();
-      }
-      catch (...)
-      {
-        error_ = std::current_exception();
+        if (error_)
+          break;  // drain without running: the run fails anyway
+        try
+        {
+          w();
+        }
+        catch (...)
+        {
+          error_ = std::current_exception();
+        }
       }
     }
     cpu_s_ = threadCpuS();
   }
-  std::size_t capacity_;
+  std::size_t capacity_batches_;
+  std::vector<std::function<void()>> batch_;  // the poster's, not yet handed over
   std::mutex mutex_;
   std::condition_variable not_empty_;
   std::condition_variable not_full_;
-  std::deque<std::function<void()>> queue_;
+  std::deque<std::vector<std::function<void()>>> queue_;
   bool stop_ = false;
   std::exception_ptr error_;
   double cpu_s_ = 0.0;
@@ -317,7 +373,7 @@ struct Pending
 {
   double stamp_s = 0.0;
   std::uint64_t order = 0;  // read order: ties keep the bag's order
-  std::string topic;
+  int topic = kTopics;
   ros::Time bag_time;
   sensor_msgs::ImuConstPtr imu;
   geometry_msgs::TwistWithCovarianceStampedConstPtr velocity;
@@ -376,6 +432,15 @@ std::string formatDuration(double s)
   return buf;
 }
 
+// `name` in the directory of the running executable (offline_process and round_errors are both installed in
+// lib/ardrone_tools/), "" when that directory is unknown.
+std::string besideExecutable(const std::string& name)
+{
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : (self.parent_path() / name).string();
+}
+
 // Runs argv (no shell); returns its exit status, -1 if it could not be started.
 int runCommand(const std::vector<std::string>& argv)
 {
@@ -421,7 +486,9 @@ std::string OfflineSummary::json() const
     }
     j << "}";
   };
-  j << "{\n  \"messages\": " << messages << ",\n  \"out_of_order_dropped\": ";
+  j << "{\n  \"localization\": " << (localization ? "true" : "false")
+    << ",\n  \"mapping\": " << (mapping ? "true" : "false") << ",\n  \"messages\": " << messages
+    << ",\n  \"out_of_order_dropped\": ";
   counts(out_of_order);
   j << ",\n  \"frames\": " << frames << ",\n  \"frames_refused\": " << frames_refused
     << ",\n  \"keypoints\": " << keypoints << ",\n  \"texture_frames\": " << texture_frames
@@ -501,6 +568,12 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     throw OfflineError(kExitUsage, std::string("configuration in '") + cfg + "': " + e.what());
   }
   ekf_cfg.node.localization = o.localization;
+  // As the launch files do: localization off runs no localizer at all, and with mapping off too the camera
+  // pipeline does not run (dead reckoning: the frames are not even read).
+  const bool mapping_on = o.mapping && map_params.mapping;
+  const bool camera_needed = o.extract_only || o.localization || mapping_on;
+  sum.localization = o.localization && !o.extract_only;
+  sum.mapping = mapping_on && !o.extract_only;
 
   cv::Mat mask;
   if (!ex_params.mask_file.empty())
@@ -530,11 +603,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   try
   {
     rosbag::View images(bag, rosbag::TopicQuery(kImage));
-    total_frames = images.size();
-    if (total_frames == 0)
+    total_frames = camera_needed ? images.size() : 0;
+    if (camera_needed && total_frames == 0)
       throw OfflineError(kExitNoImages, "bag '" + o.bag + "' has no " + kImage +
                                             " messages: nothing to map or localize (record it with images:=true)");
-    if (!o.extract_only)
+    if (camera_needed && !o.extract_only)
     {
       rosbag::View info(bag, rosbag::TopicQuery(kCameraInfo));
       if (info.size() == 0)
@@ -581,7 +654,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     ardrone_ekf::EkfParams p = ekf_cfg.ekf;
     p.fuse_pose = ekf_cfg.ekf.fuse_pose && ekf_cfg.node.localization;
     ekf = std::make_unique<ardrone_ekf::Estimator>(p);
-    loc = std::make_unique<localizer::Localizer>(loc_cfg.core);
+    if (o.localization)
+      loc = std::make_unique<localizer::Localizer>(loc_cfg.core);
   }
   catch (const std::exception& e)
   {
@@ -608,11 +682,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     std_msgs::Header h;
     h.frame_id = map_params.map_frame;
     std::string why;
-    if (features.size() > 0 &&
+    if (o.localization && features.size() > 0 &&
         !localizer::mergeCells(*visual_map::ros_conversions::toMsg(features, nullptr, h), &loc_map, &why))
       throw OfflineError(kExitUsage, "--map: feature cells refused by the localizer: " + why);
   }
-  bool mapping = o.mapping && map_params.mapping;
+  bool mapping = mapping_on;
 
   // Output bag: the given one, or a temporary one for the metrics.
   fs::create_directories(o.out_dir, ec);
@@ -655,7 +729,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   visual_map::CameraIntrinsics intrinsics;
   double last_published_s = -1.0;
   double next_publish_s = -1.0;
-  std::map<std::string, double> last_stamp;
+  std::array<double, kTopics> last_stamp;  // per topic, of the last message processed
+  last_stamp.fill(-std::numeric_limits<double>::infinity());
   int status_total = 0;
   const bool tty = o.progress && isatty(STDERR_FILENO);
   auto last_progress = std::chrono::steady_clock::now();
@@ -670,6 +745,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double* cpu_localizer = &cpu["localizer"];
   double* cpu_features = &cpu["feature_map"];
   double* cpu_post = &cpu["post"];
+  // The estimates bag's topics, alive as long as the sink that writes them.
+  const std::string out_odometry = "/ardrone_ekf/odometry", out_pose = "/localizer/pose",
+                    out_result = "/localizer/result", out_truth = kTruth, out_status = kStatus;
   OrderedSink sink(1024);
   auto stopSink = [&sink]()
   {
@@ -688,8 +766,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     CpuScope c(cpu_post);
     ros::Time t;
     t.fromSec(std::max(stamp_s, 1e-6));
-    sink.post([&out, topic, t, m = std::move(msg)] { out.write(topic, t, m); });
+    sink.post([&out, topic = &topic, t, m = std::move(msg)] { out.write(*topic, t, m); });
   };
+
   auto publishOdometry = [&]()
   {
     if (!ekf->started())
@@ -714,7 +793,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       CpuScope c(cpu_ekf);
       odom = ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov);
     }
-    write("/ardrone_ekf/odometry", t, std::move(odom));
+    write(out_odometry, t, std::move(odom));
     ++sum.odometry;
   };
   auto poseAt = [&](double stamp_s, const Eigen::Isometry3d& T_base_sensor, Eigen::Isometry3d* T,
@@ -727,31 +806,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     return T->matrix().allFinite();
   };
 
-  auto processFrame = [&](Pending& p)
+  // The localizer on a frame, against the cells mapped from the earlier frames; a fix is fused at once.
+  auto localizeFrame =
+      [&](const Extraction& x, const sensor_msgs::Image& img, bool have_pose, const ardrone_ekf::FilterState& state)
   {
-    const Extraction& x = p.extraction.get();
-    cpu["extraction"] += x.cpu_s;
-    ++sum.frames;
-    if (x.status != visual_map::ExtractStatus::kOk)
-    {
-      ++sum.frames_refused;
-      return;
-    }
-    sum.keypoints += x.keypoints;
-    if (o.extract_only)
-      return;
-    const sensor_msgs::ImageConstPtr image = p.image;
-    const sensor_msgs::Image& img = *image;
     const double stamp = img.header.stamp.toSec();
-    Eigen::Isometry3d T_map_camera;
-    ardrone_ekf::FilterState state;
-    bool have_pose = false;
-    {
-      CpuScope c(cpu_ekf);
-      have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
-    }
-
-    // The localizer, against the cells mapped from the earlier frames.
     ++sum.localizer_frames;
     localizer::LocalizationOutcome lo;
     localizer::PoseEstimate estimate;
@@ -800,17 +859,45 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       ++sum.fixes;
       geometry_msgs::PoseWithCovarianceStamped pose =
           localizer::toPoseMsg(lo, estimate, img.header.stamp, loc_cfg.node.map_frame);
-      if (o.localization && pose.header.frame_id == ekf_cfg.node.map_frame)
+      if (pose.header.frame_id == ekf_cfg.node.map_frame)
       {
         CpuScope c(cpu_ekf);
         const ardrone_ekf::ProcessResult r = ekf->process(ardrone_ekf::fromMsg(pose));
         if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
           ++sum.fixes_fused;
       }
-      write("/localizer/pose", stamp, std::move(pose));
+      write(out_pose, stamp, std::move(pose));
     }
-    write("/localizer/result", stamp,
+    write(out_result, stamp,
           localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
+  };
+
+  auto processFrame = [&](Pending& p)
+  {
+    const Extraction& x = p.extraction.get();
+    cpu["extraction"] += x.cpu_s;
+    ++sum.frames;
+    if (x.status != visual_map::ExtractStatus::kOk)
+    {
+      ++sum.frames_refused;
+      return;
+    }
+    sum.keypoints += x.keypoints;
+    if (o.extract_only)
+      return;
+    const sensor_msgs::ImageConstPtr image = p.image;
+    const sensor_msgs::Image& img = *image;
+    const double stamp = img.header.stamp.toSec();
+    Eigen::Isometry3d T_map_camera;
+    ardrone_ekf::FilterState state;
+    bool have_pose = false;
+    {
+      CpuScope c(cpu_ekf);
+      have_pose = poseAt(stamp, T_base_camera, &T_map_camera, &state);
+    }
+
+    if (o.localization)
+      localizeFrame(x, img, have_pose, state);
 
     // The maps (the mapper node's checks and order).
     if (!mapping)
@@ -860,7 +947,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       return skip("descriptor_mismatch");
     }
     ++sum.feature_frames;
-    if (!changed.empty())
+    if (o.localization && !changed.empty())
     {
       std_msgs::Header h;
       h.stamp = img.header.stamp;
@@ -938,7 +1025,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       }
       visual_map::CameraIntrinsics in;
       std::string why;
-      if (localizer::fromMsg(*p.info, &in, &why) &&
+      if (o.localization && localizer::fromMsg(*p.info, &in, &why) &&
           !(have_intrinsics && in.fx == intrinsics.fx && in.fy == intrinsics.fy && in.cx == intrinsics.cx &&
             in.cy == intrinsics.cy && in.distortion == intrinsics.distortion && in.width_px == intrinsics.width_px &&
             in.height_px == intrinsics.height_px) &&
@@ -951,11 +1038,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     else if (p.truth)
     {
       sum.has_truth = true;
-      write(kTruth, p.stamp_s, p.truth);
+      write(out_truth, p.stamp_s, p.truth);
     }
     else if (p.status)
     {
-      write(kStatus, p.stamp_s, p.status);
+      write(out_status, p.stamp_s, p.status);
       // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
       const std::string& s = p.status->data;
       const std::size_t at = s.find("target ");
@@ -981,12 +1068,17 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double last_emitted = -std::numeric_limits<double>::infinity();
   double newest_bag_time = -std::numeric_limits<double>::infinity();
   std::uint64_t order = 0;
-  std::vector<std::string> topics = {kImage, kCameraInfo};
+  std::vector<std::string> topics;
+  if (camera_needed)
+    topics = {kImage, kCameraInfo};
   if (!o.extract_only)
     topics.insert(topics.end(), {kImu, kVelocity, kSonar, kTruth, kStatus});
   try
   {
-    ExtractorPool pool(threads, ex_params.extractor, mask, !o.extract_only);
+    Conversions convert;
+    convert.localizer = o.localization && !o.extract_only;
+    convert.mapper = mapping_on && !o.extract_only;
+    ExtractorPool pool(camera_needed ? threads : 0, ex_params.extractor, mask, convert);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
     auto it = view.begin();
     // Read-ahead (extraction submitted as frames are read), decoupled from the reorder rule below so that
@@ -999,23 +1091,24 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       {
         const rosbag::MessageInstance& m = *it;
         auto p = std::make_shared<Pending>();
-        p->topic = m.getTopic();
+        p->topic = topicOf(m.getTopic());
         p->bag_time = m.getTime();
         p->order = order++;
         bool ok = true;
-        if (p->topic == kImage && (p->image = m.instantiate<sensor_msgs::Image>()))
+        if (p->topic == kTopicImage && (p->image = m.instantiate<sensor_msgs::Image>()))
           p->stamp_s = p->image->header.stamp.toSec();
-        else if (p->topic == kImu && (p->imu = m.instantiate<sensor_msgs::Imu>()))
+        else if (p->topic == kTopicImu && (p->imu = m.instantiate<sensor_msgs::Imu>()))
           p->stamp_s = p->imu->header.stamp.toSec();
-        else if (p->topic == kVelocity && (p->velocity = m.instantiate<geometry_msgs::TwistWithCovarianceStamped>()))
+        else if (p->topic == kTopicVelocity &&
+                 (p->velocity = m.instantiate<geometry_msgs::TwistWithCovarianceStamped>()))
           p->stamp_s = p->velocity->header.stamp.toSec();
-        else if (p->topic == kSonar && (p->sonar = m.instantiate<sensor_msgs::Range>()))
+        else if (p->topic == kTopicSonar && (p->sonar = m.instantiate<sensor_msgs::Range>()))
           p->stamp_s = p->sonar->header.stamp.toSec();
-        else if (p->topic == kCameraInfo && (p->info = m.instantiate<sensor_msgs::CameraInfo>()))
+        else if (p->topic == kTopicCameraInfo && (p->info = m.instantiate<sensor_msgs::CameraInfo>()))
           p->stamp_s = p->info->header.stamp.toSec();
-        else if (p->topic == kTruth && (p->truth = m.instantiate<nav_msgs::Odometry>()))
+        else if (p->topic == kTopicTruth && (p->truth = m.instantiate<nav_msgs::Odometry>()))
           p->stamp_s = p->truth->header.stamp.toSec();
-        else if (p->topic == kStatus && (p->status = m.instantiate<std_msgs::String>()))
+        else if (p->topic == kTopicStatus && (p->status = m.instantiate<std_msgs::String>()))
           p->stamp_s = p->bag_time.toSec();
         else
           ok = false;
@@ -1023,7 +1116,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         ++sum.messages;
         if (!ok)
         {
-          ++sum.skipped["wrong_type_" + p->topic];
+          ++sum.skipped[std::string("wrong_type_") + (p->topic < kTopics ? kTopicNames[p->topic] : "?")];
           continue;
         }
         // A camera_info without a stamp applies from the start.
@@ -1042,10 +1135,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       if (p->image)
         --images_pending;
       // Out of order: older than what this topic (or, across topics, the stream) has already delivered.
-      auto ls = last_stamp.find(p->topic);
-      if (p->stamp_s < last_emitted - 1e-9 || (ls != last_stamp.end() && p->stamp_s < ls->second))
+      if (p->stamp_s < last_emitted - 1e-9 || p->stamp_s < last_stamp[p->topic])
       {
-        ++sum.out_of_order[p->topic];
+        ++sum.out_of_order[kTopicNames[p->topic]];
         if (p->image)
           p->extraction.wait();
         return;
@@ -1139,7 +1231,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (o.extract_only)
     return sum;
-  if (sum.frames == sum.frames_refused)
+  if (camera_needed && sum.frames == sum.frames_refused)
   {
     cleanup_bag();
     throw OfflineError(kExitNoImages, "no camera image of '" + o.bag + "' could be used (" +
@@ -1182,15 +1274,18 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     const std::string summary_path = (fs::path(est_bag_path).parent_path() / "run_summary.json").string();
     {
       std::ofstream summary(summary_path);
-      summary << "{\"outcome\": \"offline\", \"pipeline\": {\"reporting_nodes\": 1, \"clean\": true, "
+      summary << "{\"outcome\": \"offline\", \"localization\": " << (o.localization ? "true" : "false")
+              << ", \"pipeline\": {\"reporting_nodes\": 1, \"clean\": true, "
                  "\"frames_dropped\": 0, \"frames_late\": 0, \"nodes\": {\"offline_process\": "
                  "{\"frames_dropped\": 0, \"frames_late\": 0}}}}\n";
     }
     std::vector<std::string> argv;
-    if (o.metrics_command.empty())
-      argv = {"rosrun", "ardrone_tools", "round_errors"};
-    else
+    if (!o.metrics_command.empty())
       argv = {o.metrics_command};
+    else if (access(besideExecutable("round_errors").c_str(), X_OK) == 0)
+      argv = {besideExecutable("round_errors")};  // as rosrun finds it, without rosrun's own searching
+    else
+      argv = {"rosrun", "ardrone_tools", "round_errors"};
     const std::string metrics = o.out_dir + "/metrics.json";
     fs::remove(metrics, ec);
     argv.insert(argv.end(),
