@@ -93,6 +93,15 @@ velocity_sigma_mps: 0.0381
 # messages: the white noise with the same low-frequency power, so that the integrated position gets the
 # uncertainty it really has (and fixes their proper weight). 0 = white noise. Default: 0.05.
 velocity_xy_correlation_s: 0.05
+# true = carry that correlated error as two states (velocity_error_x, _y: first-order Gauss-Markov of
+# correlation time velocity_xy_correlation_s and the message's variance; the reading is velocity + error
+# + a white floor of 1 % of the variance) instead of the inflation above. The inflation has the error's
+# low-frequency power, which is all the velocity's own integration needs, but 1 + 2 tau / dt (20) times
+# its power above 1 / tau: over long dead reckoning the heading uncertainty then couples with that
+# too-large fast noise and the position covariance comes out 2-4 times too large at the 8-shape's round
+# ends (ardrone_ekf README "Consistency"). Measured with the state: consistent with the accelerometer
+# off (fuse_accel: false), overconfident with it on; not yet the shipped choice. Default: false.
+velocity_error_state: false
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
 # true = the onboard yaw's variance is the message's when it carries one, as for the other inputs; false =

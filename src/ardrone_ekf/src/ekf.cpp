@@ -18,6 +18,13 @@ static_assert(std::is_same_v<std::variant_alternative_t<static_cast<int>(Input::
 namespace
 {
 constexpr int kMaxMeas = 6;
+// With the velocity error as a state, the white part of the velocity noise, as a fraction of the variance.
+constexpr double kVelocityWhiteFraction = 0.01;
+
+double sq(double v)
+{
+  return v * v;
+}
 using MeasVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeas, 1>;
 using MeasMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeas, kMaxMeas>;
 using MeasJac = Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kMaxMeas, kStateSize>;
@@ -235,7 +242,6 @@ FilterState Ekf::initialState(double stamp_s) const
   s.x(kPy) = params_.initial_pose[1];
   s.x(kPz) = params_.initial_pose[2];
   s.x(kYaw) = wrapAngle(params_.initial_pose[3]);
-  const auto sq = [](double v) { return v * v; };
   StateVector d;
   d.segment<2>(kPx).setConstant(sq(params_.initial_sigma_xy_m));
   d(kPz) = sq(params_.initial_sigma_z_m);
@@ -247,7 +253,10 @@ FilterState Ekf::initialState(double stamp_s) const
   d(kSurface) = sq(params_.initial_sigma_surface_m);
   // Stationary: the drift rate is unknown (a floor keeps P positive definite when the drift is off).
   d(kYawOffsetRate) = std::max(sq(params_.yaw_drift_rate_sigma_radps), 1e-12);
+  // Stationary as well (held at zero with a floor when the velocity error is not a state).
+  d.segment<2>(kVelErrX).setConstant(velocityErrorStates() ? sq(params_.velocity_sigma_mps) : 1e-12);
   s.P = d.asDiagonal();
+  s.velocity_error_var = -1.0;
   s.gyro_radps.setZero();
   s.yaw_offset_initialized = false;
   return s;
@@ -311,6 +320,15 @@ Prediction Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* g
     s.P = 0.5 * (P + P.transpose());
     s.x(kYawOffset) = wrapAngle(s.x(kYawOffset));
     s.P(kSurface, kSurface) += params_.surface_drift_mps * params_.surface_drift_mps * span;
+    if (velocityErrorStates())
+    {
+      // Far beyond its correlation time: the velocity error is a fresh draw.
+      s.x.segment<2>(kVelErrX).setZero();
+      s.P.middleRows<2>(kVelErrX).setZero();
+      s.P.middleCols<2>(kVelErrX).setZero();
+      const double var = s.velocity_error_var > 0.0 ? s.velocity_error_var : sq(params_.velocity_sigma_mps);
+      s.P(kVelErrX, kVelErrX) = s.P(kVelErrY, kVelErrY) = var;
+    }
     s.gyro_radps.setZero();
     return Prediction::kCoasted;
   }
@@ -352,6 +370,18 @@ Prediction Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* g
   s.x(kYawOffset) += F(kYawOffset, kYawOffsetRate) * s.x(kYawOffsetRate);
   s.x(kYawOffsetRate) *= F(kYawOffsetRate, kYawOffsetRate);
   wrapAngles(s.x);
+  if (velocityErrorStates())
+  {
+    // Gauss-Markov velocity error: e' = phi e, with the noise that keeps its variance stationary.
+    const double phi = std::exp(-dt / params_.velocity_xy_correlation_s);
+    const double var = s.velocity_error_var > 0.0 ? s.velocity_error_var : sq(params_.velocity_sigma_mps);
+    for (int i = kVelErrX; i <= kVelErrY; ++i)
+    {
+      F(i, i) = phi;
+      Q(i, i) = var * (1.0 - phi * phi);
+      s.x(i) *= phi;
+    }
+  }
 
   for (int i = 0; i < 3; ++i)
   {
@@ -603,7 +633,27 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
   // (1 + phi) / (1 - phi), phi = exp(-interval / tau), about 1 + 2 tau / interval.
   const double phi =
       params_.velocity_xy_correlation_s > 0.0 ? std::exp(-interval_s / params_.velocity_xy_correlation_s) : 0.0;
-  const double inflation = (1.0 + phi) / (1.0 - phi);
+  double inflation = (1.0 + phi) / (1.0 - phi);
+  if (velocityErrorStates())
+  {
+    // The correlated error is the velocity_error states (stationary variance: the message's); what is
+    // left as white measurement noise is a small floor (1 % of the variance) that keeps S well conditioned.
+    double var = 0.0;
+    int n_xy = 0;
+    for (int i = 0; i < sel.count; ++i)
+    {
+      if (sel.slot[i] < 2)
+      {
+        var += sel.R(i, i);
+        ++n_xy;
+      }
+    }
+    if (n_xy > 0)
+    {
+      s.velocity_error_var = var / n_xy;
+    }
+    inflation = kVelocityWhiteFraction;
+  }
   for (int i = 0; i < sel.count; ++i)
   {
     for (int j = 0; j < sel.count; ++j)
@@ -641,6 +691,14 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
       Hfull->col(kRoll) = dr.transpose() * v;
       Hfull->col(kPitch) = dp.transpose() * v;
       Hfull->col(kYaw) = dy.transpose() * v;
+    }
+    if (velocityErrorStates())
+    {
+      // The reported velocity carries its correlated error on top of the motion.
+      v_pred->x() += st.x(kVelErrX);
+      v_pred->y() += st.x(kVelErrY);
+      (*Hfull)(0, kVelErrX) = 1.0;
+      (*Hfull)(1, kVelErrY) = 1.0;
     }
   };
   // The horizontal and the vertical parts are gated separately: a vertical step (the touchdown) must not

@@ -32,6 +32,8 @@ void declareParams(ardrone_common::ParamSchema& s, EkfParams& p)
   s.add("surface_drift_mps", p.surface_drift_mps).unit("m/sqrt(s)").min(0.0);
   s.add("velocity_sigma_mps", p.velocity_sigma_mps).unit("m/s").above(0.0);
   s.add("velocity_xy_correlation_s", p.velocity_xy_correlation_s).unit("s").min(0.0).doc("0 = white");
+  s.add("velocity_error_state", p.velocity_error_state)
+      .doc("true = the correlated velocity error is a Gauss-Markov state pair; false = white-noise inflation");
   s.add("tilt_sigma_rad", p.tilt_sigma_rad).unit("rad").above(0.0);
   s.add("imu_yaw_sigma_rad", p.imu_yaw_sigma_rad).unit("rad").above(0.0);
   s.add("imu_yaw_sigma_from_message", p.imu_yaw_sigma_from_message)

@@ -345,7 +345,8 @@ std::vector<RoundStats> roundStats(const std::vector<std::vector<ErrorSample>>& 
 {
   std::vector<RoundStats> out(rounds);
   std::vector<size_t> in1(rounds, 0), in3(rounds, 0), ends(rounds, 0);
-  std::vector<double> nees(rounds, 0.0), yaw_nees(rounds, 0.0), sigma_end(rounds, 0.0), yaw_sigma_end(rounds, 0.0);
+  std::vector<double> nees(rounds, 0.0), yaw_nees(rounds, 0.0), sigma_end(rounds, 0.0), yaw_sigma_end(rounds, 0.0),
+      error_end_sq(rounds, 0.0);
   for (const auto& run : runs)
   {
     for (size_t i = 0; i < run.size(); ++i)
@@ -368,6 +369,7 @@ std::vector<RoundStats> roundStats(const std::vector<std::vector<ErrorSample>>& 
       if (i + 1 == run.size() || run[i + 1].round != e.round)
       {
         sigma_end[e.round] += sigma;
+        error_end_sq[e.round] += err * err;
         yaw_sigma_end[e.round] += std::sqrt(e.yaw_var_rad2);
         ++ends[e.round];
       }
@@ -387,6 +389,7 @@ std::vector<RoundStats> roundStats(const std::vector<std::vector<ErrorSample>>& 
     r.mean_nees = nees[k] / n;
     r.yaw_mean_nees = yaw_nees[k] / n;
     r.sigma_end_m = ends[k] > 0 ? sigma_end[k] / ends[k] : 0.0;
+    r.rms_error_end_m = ends[k] > 0 ? std::sqrt(error_end_sq[k] / ends[k]) : 0.0;
     r.yaw_sigma_end_rad = ends[k] > 0 ? yaw_sigma_end[k] / ends[k] : 0.0;
   }
   return out;
@@ -418,6 +421,7 @@ std::string formatRoundTable(const std::vector<RoundStats>& stats)
   };
   row("largest error (m)", [&](const RoundStats& r) { return fixed2(r.max_error_m); });
   row("sigma at round end (m)", [&](const RoundStats& r) { return fixed2(r.sigma_end_m); });
+  row("RMS error at round end (m)", [&](const RoundStats& r) { return fixed2(r.rms_error_end_m); });
   row("2-D NEES, round mean", [&](const RoundStats& r) { return fixed2(r.mean_nees); });
   row("yaw NEES, round mean", [&](const RoundStats& r) { return fixed2(r.yaw_mean_nees); });
   const auto fixed3 = [](double v)

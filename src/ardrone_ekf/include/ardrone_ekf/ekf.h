@@ -87,6 +87,10 @@ private:
   Eigen::Vector3d sonar_xyz_m_;
   Eigen::Vector3d sonar_beam_;  // unit beam direction in base_link
   bool heading_velocity_ = true;
+  bool velocityErrorStates() const
+  {
+    return params_.velocity_error_state && params_.velocity_xy_correlation_s > 0.0;
+  }
 };
 
 }  // namespace ardrone_ekf

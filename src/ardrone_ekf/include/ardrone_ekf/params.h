@@ -53,6 +53,11 @@ struct EkfParams
   // phi = exp(-dt / tau) (about 1 + 2 tau / dt), dt the interval between velocity messages: white noise of
   // the same low-frequency power, so that integrated positions get the right uncertainty. 0 = white.
   double velocity_xy_correlation_s = 0.05;
+  // true = that correlated error is carried as two states (velocity_error_x, _y: Gauss-Markov with that
+  // correlation time and the message's variance) and the message's horizontal variance is not inflated:
+  // the exact model, right at every frequency. false = the white-noise inflation above, right only for
+  // the low-frequency power (what the integrated position needs), 1 + 2 tau / dt times too large above.
+  bool velocity_error_state = false;
   double tilt_sigma_rad = 0.01;
   double imu_yaw_sigma_rad = 0.01;
   // true = the onboard yaw's variance is the message's (when it carries one); false = always

@@ -19,6 +19,9 @@ namespace ardrone_ekf
 //   Gauss-Markov process (EkfParams::yaw_drift_rate_sigma_radps, yaw_drift_correlation_s), so that the
 //   yaw uncertainty grows as the onboard yaw's error does: ~ sigma t for t << tau, a random walk of
 //   sigma sqrt(2 tau) for t >> tau.
+// - velocity_error_x, _y: the horizontal error of the onboard velocity (in the frame it is reported in), a
+//   first-order Gauss-Markov process of correlation time EkfParams::velocity_xy_correlation_s and the
+//   message's variance, when EkfParams::velocity_error_state is set (otherwise unused, held at zero).
 // Attitude q is roll, pitch, yaw (rad, Z-Y-X Euler angles of base_link in map).
 enum StateIndex : int
 {
@@ -37,6 +40,8 @@ enum StateIndex : int
   kYawOffset,
   kSurface,
   kYawOffsetRate,
+  kVelErrX,  // velocity_error_x, _y: the onboard velocity's correlated error (heading frame), see below
+  kVelErrY,
   kStateSize
 };
 
@@ -58,6 +63,9 @@ struct FilterState
   std::array<double, 4> rejected_since_s{{-1.0, -1.0, -1.0, -1.0}};
   // Stamp of the last velocity measurement (negative: none yet), for its correlation correction.
   double last_velocity_stamp_s = -1.0;
+  // Variance of the horizontal velocity error of the latest velocity message (m^2/s^2; negative: none
+  // yet, velocity_sigma_mps), the stationary variance of the velocity_error states.
+  double velocity_error_var = -1.0;
 
   Eigen::Vector3d position() const
   {

@@ -160,6 +160,40 @@ TEST(Velocity, HeadingFrameIsRotatedByYaw)
   EXPECT_NEAR(s.x(kVz), 0.0, 1e-6);
 }
 
+TEST(Velocity, CorrelatedErrorStateIsGaussMarkovAndExplainsTheReading)
+{
+  EkfParams params = baseParams();
+  params.velocity_error_state = true;
+  params.velocity_xy_correlation_s = 0.05;
+  params.velocity_sigma_mps = 0.04;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  // Stationary at the configured sigma; a known error decays with the correlation time.
+  EXPECT_NEAR(s.P(kVelErrX, kVelErrX), 0.04 * 0.04, 1e-15);
+  s.x(kVelErrX) = 0.02;
+  ASSERT_EQ(ekf.predict(s, 0.1), Prediction::kPredicted);
+  EXPECT_NEAR(s.x(kVelErrX), 0.02 * std::exp(-0.1 / 0.05), 1e-12);
+  EXPECT_NEAR(s.P(kVelErrY, kVelErrY), 0.04 * 0.04, 1e-12);
+  // The reading is velocity plus error: the innovation is shared between them by their variances, and
+  // the message's horizontal variance becomes the error's stationary variance.
+  VelocityMeasurement m;
+  m.stamp_s = 0.1;
+  m.velocity_mps = Eigen::Vector3d(0.1, 0.0, 0.0);
+  m.cov = Eigen::Vector3d(0.03 * 0.03, 0.03 * 0.03, 1e-4).asDiagonal();
+  FilterState before = s;
+  ASSERT_EQ(ekf.update(s, m).outcome, Outcome::kApplied);
+  EXPECT_NEAR(s.velocity_error_var, 0.03 * 0.03, 1e-15);
+  const double dv = s.x(kVx) - before.x(kVx), de = s.x(kVelErrX) - before.x(kVelErrX);
+  EXPECT_GT(dv, 0.0);
+  EXPECT_GT(de, 0.0);
+  // Predicted reading after the update is close to the measurement (white part: 1 % of the variance).
+  const double c = std::cos(s.x(kYaw)), sn = std::sin(s.x(kYaw));
+  EXPECT_NEAR(c * s.x(kVx) + sn * s.x(kVy) + s.x(kVelErrX), 0.1, 0.02);
+  // Off (the default): the states stay at zero.
+  FilterState off = Ekf(baseParams()).initialState(0.0);
+  EXPECT_LT(off.P(kVelErrX, kVelErrX), 1e-11);
+}
+
 TEST(Velocity, BodyFrameIsRotatedByTheFullAttitude)
 {
   // Pitch 0.2 (nose down with REP-103 pitch > 0): body x forward (1, 0, 0) is (cos 0.2, 0, -sin 0.2) in map.

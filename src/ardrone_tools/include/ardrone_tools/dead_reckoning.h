@@ -72,8 +72,9 @@ struct RoundStats
   double within_3sigma = 0.0;
   double mean_nees = 0.0;  // 2-D NEES e' P^-1 e averaged over the round (2 if consistent)
   double max_error_m = 0.0;
-  double sigma_end_m = 0.0;    // sigma at the round's last sample (mean over runs)
-  double yaw_mean_nees = 0.0;  // 1-D NEES of the yaw
+  double sigma_end_m = 0.0;      // sigma at the round's last sample (mean over runs)
+  double rms_error_end_m = 0.0;  // RMS over runs of the error at the round's last sample
+  double yaw_mean_nees = 0.0;    // 1-D NEES of the yaw
   double yaw_max_error_rad = 0.0;
   double yaw_sigma_end_rad = 0.0;
 };

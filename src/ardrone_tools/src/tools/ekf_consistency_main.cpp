@@ -2,6 +2,7 @@
 // (no ROS), repeated over seeds; prints the per-round consistency table of the EKF's covariance.
 //   ekf_consistency [--config-dir DIR] [--world gym] [--flight eight] [--rounds 10] [--runs 1]
 //                   [--seed 1] [--no-yaw-drift] [--no-velocity-noise] [--set EKF_KEY=VALUE ...]
+//                   [--sim-set SIM_KEY=VALUE ...] (a dotted config/sim.yaml key, e.g. noise.velocity.correlation_s)
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ardrone_ekf/config_yaml.h"
+#include "ardrone_sim/sim_config.h"
 #include "ardrone_tools/dead_reckoning.h"
 
 int main(int argc, char** argv)
@@ -24,7 +26,7 @@ int main(int argc, char** argv)
   int seed = 1;
   bool no_yaw_drift = false;
   bool no_velocity_noise = false;
-  std::vector<std::pair<std::string, std::string>> overrides;
+  std::vector<std::pair<std::string, std::string>> overrides, sim_overrides;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -54,13 +56,13 @@ int main(int argc, char** argv)
         no_yaw_drift = true;
       else if (a == "--no-velocity-noise")
         no_velocity_noise = true;
-      else if (a == "--set")
+      else if (a == "--set" || a == "--sim-set")
       {
         const std::string kv = next();
         const size_t eq = kv.find('=');
         if (eq == std::string::npos)
-          throw std::invalid_argument("--set needs KEY=VALUE");
-        overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+          throw std::invalid_argument(a + " needs KEY=VALUE");
+        (a == "--set" ? overrides : sim_overrides).emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
       }
       else
         throw std::invalid_argument("unknown argument " + a);
@@ -74,6 +76,28 @@ int main(int argc, char** argv)
   try
   {
     ardrone_tools::DeadReckoningSetup setup = ardrone_tools::loadSuiteSetup(config_dir, world, flight, rounds);
+    if (!sim_overrides.empty())
+    {
+      // config/sim.yaml with the overridden (dotted) keys, read again through the simulator's schema.
+      YAML::Node node = YAML::LoadFile(config_dir + "/sim.yaml");
+      for (const auto& [key, value] : sim_overrides)
+      {
+        std::vector<YAML::Node> path{node};
+        size_t start = 0;
+        for (size_t dot = key.find('.'); dot != std::string::npos; start = dot + 1, dot = key.find('.', start))
+        {
+          path.push_back(path.back()[key.substr(start, dot - start)]);
+        }
+        path.back()[key.substr(start)] = YAML::Load(value);
+      }
+      std::vector<std::string> unknown;
+      const ardrone_sim::SimParams sp = ardrone_sim::simConfigFromYaml(node, &unknown).sim;
+      if (!unknown.empty())
+      {
+        throw std::invalid_argument("--sim-set: unknown simulator key " + unknown.front());
+      }
+      setup.sim.noise = sp.noise;
+    }
     setup.sim.noise.yaw_drift.enabled = !no_yaw_drift;
     setup.sim.noise.velocity.enabled = !no_velocity_noise;
     if (!overrides.empty())
