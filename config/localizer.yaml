@@ -18,6 +18,10 @@ mode: refined
 # ---- Frame -------------------------------------------------------------------------------------------
 # Fewer keypoints on the floor than this: no attempt, status "few features". Default: 8.
 min_frame_features: 8
+# Frames taken with the estimate's base_link lower than this above the floor (m) are not matched (status
+# "below min_altitude_m", not a failure): during take-off the footprint is small and the altitude changes
+# fast, and fixes there turned the estimate's yaw by ~0.05 rad, which the map then kept. 0 = off. Default: 0.
+min_altitude_m: 0.0
 
 # ---- Search window (square, map frame, centred on the frame's features cast with the estimate) ---------
 # Half extent = footprint radius + margin; margin = window_k_sigma * (sigma_xy + radius * sigma_yaw) from
@@ -61,6 +65,11 @@ max_yaw_correction_rad: 0.2
 refined_inlier_threshold_m: 0.03
 refined_iterations: 3
 refined_min_spread_m: 0.1
+# Loop closure while mapping: when > 0, a frame is first matched against only the window's cells mapped
+# at least this long (s of frame time) before it, and a fix from those is taken; otherwise the whole window
+# is tried. Fixes against cells a few frames old only confirm the estimate's own drift; cells from an
+# earlier pass over the same floor correct it. 0 = off. Default: 0.
+refined_min_cell_age_s: 0.0
 
 # ---- Covariance of a fix ---------------------------------------------------------------------------------
 # Floors of the published standard deviations (the fit does not see the map's own error), in m and rad,

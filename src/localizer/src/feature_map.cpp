@@ -28,7 +28,7 @@ Eigen::Vector2i FeatureMap::bucketOf(const Eigen::Vector2d& p_m) const
 
 bool FeatureMap::upsert(DescriptorFormat format, double cell_size_m, const std::vector<Eigen::Vector2i>& cells,
                         const std::vector<Eigen::Vector2d>& p_map_m, const std::vector<float>& responses,
-                        const cv::Mat& descriptors, std::string* why)
+                        const cv::Mat& descriptors, std::string* why, double stamp_s)
 {
   std::ostringstream err;
   const int expected_type = format == DescriptorFormat::kFloat32 ? CV_32F : CV_8U;
@@ -100,6 +100,7 @@ bool FeatureMap::upsert(DescriptorFormat format, double cell_size_m, const std::
       positions_.push_back(p_map_m[i]);
       buckets_of_row_.push_back(bucket);
       responses_.push_back(responses[i]);
+      stamps_.push_back(stamp_s);
       descriptors_.push_back(descriptors.row(static_cast<int>(i)));
       rows_of_bucket_[key(bucket.x(), bucket.y())].push_back(row);
       continue;
@@ -112,6 +113,10 @@ bool FeatureMap::upsert(DescriptorFormat format, double cell_size_m, const std::
       rows.erase(std::remove(rows.begin(), rows.end(), row), rows.end());
       rows_of_bucket_[key(bucket.x(), bucket.y())].push_back(row);
       buckets_of_row_[row] = bucket;
+    }
+    if (positions_[row] != p_map_m[i])
+    {
+      stamps_[row] = stamp_s;
     }
     positions_[row] = p_map_m[i];
     responses_[row] = responses[i];
@@ -127,13 +132,14 @@ void FeatureMap::clear()
   positions_.clear();
   buckets_of_row_.clear();
   responses_.clear();
+  stamps_.clear();
   descriptors_.release();
   row_of_cell_.clear();
   rows_of_bucket_.clear();
   ++version_;
 }
 
-FloorFeatures FeatureMap::window(const Eigen::Vector2d& centre_m, double half_extent_m) const
+FloorFeatures FeatureMap::window(const Eigen::Vector2d& centre_m, double half_extent_m, double mapped_before_s) const
 {
   FloorFeatures out;
   if (positions_.empty() || !centre_m.allFinite() || !(half_extent_m > 0.0) || !std::isfinite(half_extent_m))
@@ -157,7 +163,8 @@ FloorFeatures FeatureMap::window(const Eigen::Vector2d& centre_m, double half_ex
       for (int row : found->second)
       {
         const Eigen::Vector2d& p = positions_[row];
-        if (p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y())
+        if (p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y() &&
+            !(stamps_[row] >= mapped_before_s))
         {
           out.cell_ids.push_back(row);
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_set>
@@ -83,6 +84,8 @@ const char* toString(Status status)
       return "bad pose";
     case Status::kBadCovariance:
       return "bad covariance";
+    case Status::kLowAltitude:
+      return "below min_altitude_m";
     case Status::kMapEmpty:
       return "map empty";
     case Status::kFewFeatures:
@@ -109,6 +112,7 @@ void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::stri
       .oneOf({"paper", "refined"})
       .doc("paper: section 3.4 as written; refined: ratio test, rigid refit");
   s.add("min_frame_features", p.min_frame_features).min(1).doc("fewer features on the floor: no attempt");
+  s.add("min_altitude_m", p.min_altitude_m).unit("m").min(0.0).doc("lower estimates: no attempt; 0 = off");
   s.add("window_k_sigma", p.window_k_sigma).above(0.0).doc("window margin in sigmas of the estimate");
   s.add("window_min_margin_m", p.window_min_margin_m).unit("m").above(0.0).doc("smallest window margin");
   s.add("window_max_margin_m", p.window_max_margin_m).unit("m").above(0.0).doc("largest margin; beyond: lost");
@@ -127,6 +131,10 @@ void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::stri
   s.add("refined_inlier_threshold_m", p.refined_inlier_threshold_m).unit("m").above(0.0).doc("rigid refit inliers");
   s.add("refined_iterations", p.refined_iterations).min(0).doc("rigid refit passes");
   s.add("refined_min_spread_m", p.refined_min_spread_m).unit("m").above(0.0).doc("spread needed to apply yaw");
+  s.add("refined_min_cell_age_s", p.refined_min_cell_age_s)
+      .unit("s")
+      .min(0.0)
+      .doc("refined: try cells mapped this long before the frame first (loop closure); 0 = off");
   s.add("min_sigma_xy_m", p.min_sigma_xy_m).unit("m").above(0.0).doc("floor of the fix's sigma x, y");
   s.add("min_sigma_yaw_rad", p.min_sigma_yaw_rad).unit("rad").above(0.0).doc("floor of the fix's sigma yaw");
   s.add("paper_sigma_yaw_rad", p.paper_sigma_yaw_rad).unit("rad").above(0.0).doc("paper mode's yaw sigma");
@@ -405,6 +413,14 @@ LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& e
   }
   out.sigma_xy_m = std::sqrt(eig_xy.eigenvalues().maxCoeff());
   const double sigma_yaw = std::sqrt(C(2, 2));
+  if (params_.min_altitude_m > 0.0 && estimate.p_map_base_m.z() < params_.min_altitude_m)
+  {
+    last_stamp_s_ = frame.stamp_s;
+    std::ostringstream ss;
+    ss << "estimate at " << estimate.p_map_base_m.z() << " m, below min_altitude_m (" << params_.min_altitude_m
+       << " m)";
+    return refuse(Status::kLowAltitude, ss.str());
+  }
 
   auto fail = [&](Status status, const std::string& message)
   {
@@ -466,7 +482,16 @@ LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& e
     }
     return out;
   }
-  if (tracking(cast, map, estimate, margin, &out))
+  if (params_.mode == Mode::kRefined && params_.refined_min_cell_age_s > 0.0)
+  {
+    LocalizationOutcome old_cells = out;
+    if (tracking(cast, map, estimate, margin, &old_cells, frame.stamp_s - params_.refined_min_cell_age_s))
+    {
+      failures_ = 0;
+      return old_cells;
+    }
+  }
+  if (tracking(cast, map, estimate, margin, &out, std::numeric_limits<double>::infinity()))
   {
     failures_ = 0;
     return out;
@@ -475,11 +500,11 @@ LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& e
 }
 
 bool Localizer::tracking(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate,
-                         double /*margin_m*/, LocalizationOutcome* out)
+                         double /*margin_m*/, LocalizationOutcome* out, double mapped_before_s)
 {
   (void)estimate;
   auto t0 = Clock::now();
-  const FloorFeatures window = map.window(out->window_centre_m, out->window_half_extent_m);
+  const FloorFeatures window = map.window(out->window_centre_m, out->window_half_extent_m, mapped_before_s);
   out->times.window_s = secondsSince(t0);
   out->map_features = window.size();
   if (window.size() == 0)

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -53,9 +54,12 @@ public:
   // Adds or replaces cells (keyed by cell index). The first call fixes the descriptor format,
   // length and cell size; a later call that disagrees, rows that do not match the counts, or
   // non-finite positions are refused: returns false and says why in *why, the map unchanged.
+  // stamp_s: when the cells were mapped (s, the mapper's message stamp); a cell keeps the stamp of
+  // its first insertion while its position stays the same (a snapshot re-sending it does not make
+  // it new). NaN (the default) = unknown, which counts as old.
   bool upsert(DescriptorFormat format, double cell_size_m, const std::vector<Eigen::Vector2i>& cells,
               const std::vector<Eigen::Vector2d>& p_map_m, const std::vector<float>& responses,
-              const cv::Mat& descriptors, std::string* why);
+              const cv::Mat& descriptors, std::string* why, double stamp_s = std::numeric_limits<double>::quiet_NaN());
 
   void clear();
 
@@ -85,8 +89,10 @@ public:
     return cell_size_m_;
   }
 
-  // Features whose position lies in the square [centre - half, centre + half] on both axes.
-  FloorFeatures window(const Eigen::Vector2d& centre_m, double half_extent_m) const;
+  // Features whose position lies in the square [centre - half, centre + half] on both axes and,
+  // when mapped_before_s is finite, that were mapped before that time (or at an unknown time).
+  FloorFeatures window(const Eigen::Vector2d& centre_m, double half_extent_m,
+                       double mapped_before_s = std::numeric_limits<double>::infinity()) const;
 
   // Every feature (row i of descriptors() is at positions()[i]).
   const std::vector<Eigen::Vector2d>& positions() const
@@ -115,6 +121,7 @@ private:
   std::vector<Eigen::Vector2d> positions_;
   std::vector<Eigen::Vector2i> buckets_of_row_;
   std::vector<float> responses_;
+  std::vector<double> stamps_;  // when each row was mapped (NaN: unknown)
   cv::Mat descriptors_;
   std::unordered_map<std::int64_t, int> row_of_cell_;
   std::unordered_map<std::int64_t, std::vector<int>> rows_of_bucket_;

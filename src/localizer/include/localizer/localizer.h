@@ -48,6 +48,10 @@ struct LocalizerParams
   Mode mode = Mode::kRefined;  // the default since it beat paper (README, Figures)
 
   int min_frame_features = 8;  // fewer features cast to the floor: no attempt
+  // Frames taken with base_link lower than this above the floor (m, the estimate's z) are not
+  // matched (kLowAltitude, not a failure): during take-off the footprint is small and the
+  // altitude changes fast, and fixes there turned the estimate's yaw. 0 = off.
+  double min_altitude_m = 0.0;
 
   // Search window (a square centred on the cast frame features): half extent = radius of the
   // frame's footprint + margin, margin = window_k_sigma * (sigma_xy + radius * sigma_yaw) from
@@ -83,6 +87,11 @@ struct LocalizerParams
   double refined_inlier_threshold_m = 0.03;
   int refined_iterations = 3;
   double refined_min_spread_m = 0.1;
+  // kRefined: loop closure while mapping. When > 0, a frame is first matched against only the
+  // window's cells mapped at least this long (s) before it; a fix from them is taken, otherwise
+  // the whole window is tried. Fixes against cells a few frames old only confirm the estimate's
+  // own drift; older cells (an earlier pass over the same floor) correct it. 0 = off.
+  double refined_min_cell_age_s = 0.0;
 
   // Covariance floors of a fix (the inlier spread does not see the map's own error), and
   // kPaper's yaw sigma when it corrects yaw.
@@ -149,6 +158,7 @@ enum class Status
   kOutOfOrder,            // stamp not after the last accepted frame's
   kBadPose,               // non-finite pose, or the camera cannot see the floor
   kBadCovariance,         // covariance NaN, not symmetric or not positive definite
+  kLowAltitude,           // the estimate is below min_altitude_m (take-off, landing)
   kMapEmpty,              // no map yet
   kFewFeatures,           // too few features cast to the floor
   kEmptyWindow,           // no map cell inside the window
@@ -263,7 +273,7 @@ private:
   class WholeMapIndex;
 
   bool tracking(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate, double margin_m,
-                LocalizationOutcome* out);
+                LocalizationOutcome* out, double mapped_before_s);
   bool relocalize(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate, double stamp_s,
                   LocalizationOutcome* out);
   void applyRigid(const RigidTransform2d& T, LocalizationOutcome* out) const;

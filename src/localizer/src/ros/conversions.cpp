@@ -97,7 +97,7 @@ bool mergeCells(const ardrone_msgs::FeatureCells& msg, FeatureMap* map, std::str
     cells[i] = Eigen::Vector2i(msg.cell_x[i], msg.cell_y[i]);
     positions[i] = Eigen::Vector2d(msg.x[i], msg.y[i]);
   }
-  return map->upsert(fmt, msg.cell_size, cells, positions, responses, desc, why);
+  return map->upsert(fmt, msg.cell_size, cells, positions, responses, desc, why, msg.header.stamp.toSec());
 }
 
 bool fromMsg(const sensor_msgs::CameraInfo& msg, visual_map::CameraIntrinsics* intrinsics, std::string* why)

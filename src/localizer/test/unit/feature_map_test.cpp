@@ -73,6 +73,30 @@ TEST(FeatureMap, UpsertReplacesACellAndMovesItsBucket)
   EXPECT_EQ(w.descriptors.at<float>(0, 0), 7.0F);
 }
 
+TEST(FeatureMap, WindowCanKeepOnlyCellsMappedBeforeATime)
+{
+  FeatureMap map(1.0);
+  std::string why;
+  ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, 0.1, {Eigen::Vector2i(0, 0)}, {Eigen::Vector2d(0.05, 0.05)},
+                         {1.0F}, floatRows({1.0F}), &why, 10.0));
+  ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, 0.1, {Eigen::Vector2i(1, 0)}, {Eigen::Vector2d(0.15, 0.05)},
+                         {1.0F}, floatRows({2.0F}), &why, 20.0));
+  // Unknown stamp (a map from a file): counts as old.
+  ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, 0.1, {Eigen::Vector2i(2, 0)}, {Eigen::Vector2d(0.25, 0.05)},
+                         {1.0F}, floatRows({3.0F}), &why));
+  const Eigen::Vector2d c(0.15, 0.05);
+  EXPECT_EQ(map.window(c, 0.2).size(), 3u);
+  EXPECT_EQ(map.window(c, 0.2, 15.0).size(), 2u);  // the cell mapped at 20 s is left out
+  EXPECT_EQ(map.window(c, 0.2, 10.0).size(), 1u);  // only the one of unknown age
+  // A snapshot re-sending an unchanged cell later does not make it new; a moved cell is new.
+  ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, 0.1, {Eigen::Vector2i(0, 0)}, {Eigen::Vector2d(0.05, 0.05)},
+                         {1.0F}, floatRows({1.0F}), &why, 30.0));
+  EXPECT_EQ(map.window(c, 0.2, 15.0).size(), 2u);
+  ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, 0.1, {Eigen::Vector2i(0, 0)}, {Eigen::Vector2d(0.06, 0.05)},
+                         {1.0F}, floatRows({1.0F}), &why, 30.0));
+  EXPECT_EQ(map.window(c, 0.2, 15.0).size(), 1u);
+}
+
 TEST(FeatureMap, RefusesInconsistentCellsAndKeepsWhatItHad)
 {
   FeatureMap map;

@@ -382,6 +382,63 @@ TEST_F(SmallMap, BinaryDescriptorsRelocalizeThroughLsh)
   }
 }
 
+TEST_F(SmallMap, BelowMinAltitudeNoAttemptAndNoFailure)
+{
+  const DronePose t = truth();
+  const Frame frame = synthetic::toFrame(synthetic::extract(renderer_->render(t), Detector::kSift), 1.0);
+  LocalizerParams p = paramsFor(Mode::kRefined);
+  p.min_altitude_m = 0.9;  // the frame is taken at 0.8 m
+  Localizer loc(p);
+  std::string why;
+  ASSERT_TRUE(loc.setCamera(synthetic::intrinsics(176, 144), visual_map::defaultBottomCameraMount(), &why)) << why;
+  const LocalizationOutcome low = loc.process(frame, synthetic::estimateFrom(t, 0.02, 0.01), *sift_map_);
+  EXPECT_EQ(low.status, Status::kLowAltitude) << low.message;
+  EXPECT_FALSE(low.fix());
+  EXPECT_EQ(loc.consecutiveFailures(), 0);
+  // The same frame from a localizer without the gate fixes.
+  auto plain = make(Mode::kRefined);
+  EXPECT_TRUE(plain->process(frame, synthetic::estimateFrom(t, 0.02, 0.01), *sift_map_).fix());
+}
+
+// Loop closure while mapping: with refined_min_cell_age_s, the cells mapped long enough ago win
+// over recent ones that carry the estimate's own drift.
+TEST_F(SmallMap, OldCellsWinOverRecentOnesWhenAsked)
+{
+  const DronePose t = truth();
+  const Frame frame = synthetic::toFrame(synthetic::extract(renderer_->render(t), Detector::kSift), 100.0);
+  // The map twice: the true cells mapped at 0 s, and the same cells shifted by 8 cm mapped at 99 s
+  // (the drifted re-mapping of the last second), under other cell keys.
+  FeatureMap map;
+  std::string why;
+  for (int copy = 0; copy < 2; ++copy)
+  {
+    const Eigen::Vector2d shift = copy == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(0.08, 0.0);
+    std::vector<Eigen::Vector2i> cells;
+    std::vector<Eigen::Vector2d> positions;
+    std::vector<float> responses;
+    for (std::size_t i = 0; i < sift_map_->size(); ++i)
+    {
+      cells.emplace_back(static_cast<int>(i), copy);
+      positions.push_back(sift_map_->positions()[i] + shift);
+      responses.push_back(1.0F);
+    }
+    ASSERT_TRUE(map.upsert(DescriptorFormat::kFloat32, sift_map_->cellSize(), cells, positions, responses,
+                           sift_map_->descriptors(), &why, copy == 0 ? 0.0 : 99.0))
+        << why;
+  }
+  LocalizerParams p = paramsFor(Mode::kRefined);
+  p.refined_ratio = 0.0;  // every descriptor is there twice
+  p.refined_min_cell_age_s = 10.0;
+  Localizer loc(p);
+  ASSERT_TRUE(loc.setCamera(synthetic::intrinsics(176, 144), visual_map::defaultBottomCameraMount(), &why)) << why;
+  DronePose e = t;
+  e.p_m.x() += 0.08;  // the drifted estimate agrees with the recent cells
+  const LocalizationOutcome r = loc.process(frame, synthetic::estimateFrom(e, 0.05, 0.01), map);
+  ASSERT_TRUE(r.fix()) << r.message;
+  EXPECT_NEAR(r.corrected.x_m, t.p_m.x(), 0.01);
+  EXPECT_NEAR(r.corrected.y_m, t.p_m.y(), 0.01);
+}
+
 TEST_F(SmallMap, BadInputGivesAClearStatusAndNoFix)
 {
   const DronePose t = truth();
