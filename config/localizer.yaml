@@ -20,7 +20,9 @@ mode: refined
 min_frame_features: 8
 # Frames taken with the estimate's base_link lower than this above the floor (m) are not matched (status
 # "below min_altitude_m", not a failure): during take-off the footprint is small and the altitude changes
-# fast, and fixes there turned the estimate's yaw by ~0.05 rad, which the map then kept. 0 = off. Default: 0.
+# fast, and fixes there turned the estimate's yaw by ~0.05 rad, which the map then kept. 0 = off. Default: 0
+# (gym, 3 rounds offline, refined: 0.5 took 25 cm RMS to 11.5 cm with mapping from 0.15 m, and changed nothing
+# once visual_map.yaml maps from 0.7 m only, which fixes the cause).
 min_altitude_m: 0.0
 
 # ---- Search window (square, map frame, centred on the frame's features cast with the estimate) ---------
@@ -68,7 +70,9 @@ refined_min_spread_m: 0.1
 # Loop closure while mapping: when > 0, a frame is first matched against only the window's cells mapped
 # at least this long (s of frame time) before it, and a fix from those is taken; otherwise the whole window
 # is tried. Fixes against cells a few frames old only confirm the estimate's own drift; cells from an
-# earlier pass over the same floor correct it. 0 = off. Default: 0.
+# earlier pass over the same floor correct it. 0 = off. Default: 0 (gym, 3 rounds offline, refined: 5 s gave
+# 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with
+# mapping from 0.7 m; 10 and 20 s the same as 5).
 refined_min_cell_age_s: 0.0
 
 # ---- Covariance of a fix ---------------------------------------------------------------------------------
