@@ -33,7 +33,11 @@ texture:
   tile_size_px: 256              # px (16..4096), edge of a canvas tile; the canvas grows tile by tile. Default 256.
   overlap: overwrite             # overwrite (the paper: newest frame wins), first (keep painted pixels) or feather (weighted mean). Default overwrite.
   max_tilt_rad: 0.35             # rad (0..pi/2), frames tilted further from straight down are skipped (also for the feature map). Default 0.35.
-  min_altitude_m: 0.15           # m, camera height above the floor below which frames are skipped. Default 0.15.
+  min_altitude_m: 0.7            # m, camera height above the floor below which frames are skipped (core default 0.15).
+                                 # 0.7 here: no map is made during take-off, where cells mapped from a low, fast-changing
+                                 # altitude turned the localized yaw by ~0.06 rad and the whole map with it (gym, 3 rounds
+                                 # offline, refined: 25 cm RMS at 0.15, 6.7 at 0.5, 3.2 at 0.7, 4.2 at 0.75). Flights
+                                 # below it map nothing: lower it for them.
   max_altitude_m: 5.0            # m, camera height above which frames are skipped. Default 5.0.
   min_contrast: 3.0              # grey levels, standard deviation below which a frame is blank (black, empty). Default 3.0.
   min_sharpness: 20.0            # variance of the grey Laplacian below which a frame is blurred and skipped; 0 = off. Default 20.
