@@ -760,13 +760,15 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     }
   };
 
-  // The estimates bag is written by the sink, in the order of the calls.
-  auto write = [&](const std::string& topic, double stamp_s, auto msg)
+  // The estimates bag is written by the sink, in the order of the calls. The topic is one of the out_*
+  // strings above, passed by address (no copy per message): a pointer cannot be taken of a temporary, so a
+  // topic that would not outlive the sink does not compile.
+  auto write = [&](const std::string* topic, double stamp_s, auto msg)
   {
     CpuScope c(cpu_post);
     ros::Time t;
     t.fromSec(std::max(stamp_s, 1e-6));
-    sink.post([&out, topic = &topic, t, m = std::move(msg)] { out.write(*topic, t, m); });
+    sink.post([&out, topic, t, m = std::move(msg)] { out.write(*topic, t, m); });
   };
 
   auto publishOdometry = [&]()
@@ -793,7 +795,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       CpuScope c(cpu_ekf);
       odom = ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov);
     }
-    write(out_odometry, t, std::move(odom));
+    write(&out_odometry, t, std::move(odom));
     ++sum.odometry;
   };
   auto poseAt = [&](double stamp_s, const Eigen::Isometry3d& T_base_sensor, Eigen::Isometry3d* T,
@@ -866,9 +868,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
           ++sum.fixes_fused;
       }
-      write(out_pose, stamp, std::move(pose));
+      write(&out_pose, stamp, std::move(pose));
     }
-    write(out_result, stamp,
+    write(&out_result, stamp,
           localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
   };
 
@@ -1038,11 +1040,11 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     else if (p.truth)
     {
       sum.has_truth = true;
-      write(out_truth, p.stamp_s, p.truth);
+      write(&out_truth, p.stamp_s, p.truth);
     }
     else if (p.status)
     {
-      write(out_status, p.stamp_s, p.status);
+      write(&out_status, p.stamp_s, p.status);
       // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
       const std::string& s = p.status->data;
       const std::size_t at = s.find("target ");
