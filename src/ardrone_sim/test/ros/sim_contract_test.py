@@ -73,13 +73,25 @@ class Recorder(object):
             return [m for m in self.msgs if m.header.stamp >= stamp]
 
 
+class CountingPublisher(object):
+    """A publisher that counts what it sent, so the node's received counter can be checked exactly."""
+
+    def __init__(self, topic, msg_type, queue_size):
+        self.pub = rospy.Publisher(topic, msg_type, queue_size=queue_size)
+        self.sent = 0
+
+    def publish(self, msg):
+        self.pub.publish(msg)
+        self.sent += 1
+
+
 class SimContract(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("sim_contract_test")
         cls.rec = {topic: Recorder(topic, spec[0]) for topic, spec in TOPICS.items()}
         cls.rec["/ardrone/front/image_raw"] = Recorder("/ardrone/front/image_raw", Image)
-        cls.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=10)
+        cls.cmd = CountingPublisher("/cmd_vel", Twist, queue_size=10)
         cls.takeoff = rospy.Publisher("/ardrone/takeoff", Empty, queue_size=1, latch=False)
         cls.land = rospy.Publisher("/ardrone/land", Empty, queue_size=1)
         cls.reset = rospy.Publisher("/ardrone/reset", Empty, queue_size=1)
@@ -232,7 +244,12 @@ class SimContract(unittest.TestCase):
         self.assertEqual(values["flight state"], "landed")
         self.assertGreaterEqual(int(values["cmd_vel refused (NaN/inf)"]), 3)
         self.assertGreaterEqual(int(values["cmd_vel timeouts (hover)"]), 1)
-        self.assertGreater(int(values["cmd_vel received"]), 50)
+        # Every cmd_vel of test_3 is counted (how many depends on how fast this process ran), less
+        # at most one publisher queue's worth lost on a stalled machine; nothing else publishes it.
+        received = int(values["cmd_vel received"])
+        self.assertGreater(self.cmd.sent, 20)
+        self.assertLessEqual(received, self.cmd.sent)
+        self.assertGreaterEqual(received, self.cmd.sent - 10)
         self.assertGreater(int(values["camera frames published"]), 10)
         self.assertEqual(float(values["requested speed (x real time, 0 = as fast as possible)"]), 2.0)
         factor = float(values["real-time factor"])
