@@ -32,7 +32,10 @@ set(TOOLS_EKF_CORE ${ardrone_ekf_LIBRARIES})
 list(FILTER TOOLS_EKF_CORE INCLUDE REGEX "ardrone_ekf_core")
 set(TOOLS_AUTOPILOT_CORE ${ardrone_autopilot_LIBRARIES})
 list(FILTER TOOLS_AUTOPILOT_CORE INCLUDE REGEX "ardrone_autopilot_core")
-add_library(${PROJECT_NAME}_core src/dead_reckoning.cpp src/ekf_calibration.cpp src/motion_validation.cpp)
+add_library(${PROJECT_NAME}_core src/dead_reckoning.cpp src/ekf_calibration.cpp src/motion_validation.cpp
+  src/round_metrics.cpp)
+# round_errors' arithmetic step by step, as Python rounds it (no fused multiply-add on machines that have it).
+set_source_files_properties(src/round_metrics.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(${PROJECT_NAME}_core ${TOOLS_CORE_LIBRARIES} ${TOOLS_VISUAL_MAP_CORE} ${TOOLS_EKF_CORE}
   ${TOOLS_AUTOPILOT_CORE} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OUR_WARNINGS})
@@ -68,8 +71,8 @@ target_compile_definitions(calibrate_ekf PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARD
 
 # The offline processor: a bag through the EKF, extractor, maps and localizer cores, no ROS master (rosbag
 # API and the nodes' message conversions; extraction in a worker pool ahead of the sequential estimator).
-add_library(${PROJECT_NAME}_offline src/offline_processor.cpp)
-target_link_libraries(${PROJECT_NAME}_offline ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES} pthread)
+add_library(${PROJECT_NAME}_offline src/offline_processor.cpp src/offline_metrics.cpp)
+target_link_libraries(${PROJECT_NAME}_offline ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES} pthread)
 target_compile_options(${PROJECT_NAME}_offline PRIVATE ${OUR_WARNINGS})
 add_dependencies(${PROJECT_NAME}_offline ${catkin_EXPORTED_TARGETS})
 add_executable(offline_process src/tools/offline_process_main.cpp)
@@ -103,7 +106,8 @@ if(CATKIN_ENABLE_TESTING)
   ardrone_add_gtest(${PROJECT_NAME}_test_offline_processor test/unit/offline_processor_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test_offline_processor ${PROJECT_NAME}_offline)
   target_compile_definitions(${PROJECT_NAME}_test_offline_processor PRIVATE
-    ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
+    ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config"
+    ARDRONE_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts" ARDRONE_TOOLS_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src")
 
   # Python: the validation entry point and plots, the run supervisor (starts its own roslaunch
   # on a free port), and roslaunch's file check of the suite-level launch files (the

@@ -1,7 +1,6 @@
 #include "ardrone_tools/offline_processor.h"
 
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -48,6 +47,7 @@
 #include "ardrone_ekf/config_yaml.h"
 #include "ardrone_ekf/estimator.h"
 #include "ardrone_ekf/ros/conversions.h"
+#include "ardrone_tools/offline_metrics.h"
 #include "localizer/localizer.h"
 #include "localizer/ros/conversions.h"
 #include "localizer/ros/param_reader.h"
@@ -432,36 +432,6 @@ std::string formatDuration(double s)
   return buf;
 }
 
-// `name` in the directory of the running executable (offline_process and round_errors are both installed in
-// lib/ardrone_tools/), "" when that directory is unknown.
-std::string besideExecutable(const std::string& name)
-{
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : (self.parent_path() / name).string();
-}
-
-// Runs argv (no shell); returns its exit status, -1 if it could not be started.
-int runCommand(const std::vector<std::string>& argv)
-{
-  std::vector<char*> args;
-  for (const std::string& a : argv)
-    args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0)
-    return -1;
-  if (pid == 0)
-  {
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0)
-    return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // The localizer's covariance from the odometry the EKF publishes at this state (as the node sees it).
 Eigen::Matrix3d covarianceOf(const ardrone_ekf::FilterState& s, const Eigen::Matrix3d& gyro_cov, bool* ok)
 {
@@ -688,16 +658,16 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   }
   bool mapping = mapping_on;
 
-  // Output bag: the given one, or a temporary one for the metrics.
+  // The estimates bag, only when asked for (the metrics are computed here, below): written in the output
+  // directory, beside the run_summary.json that round_errors reads, and moved to --output-bag at the end.
   fs::create_directories(o.out_dir, ec);
   if (ec)
     throw OfflineError(kExitOutput, "cannot create '" + o.out_dir + "': " + ec.message());
   const std::string tag = std::to_string(getpid());
-  // The estimates bag is always written in the output directory, beside the run_summary.json that round_errors
-  // reads, and moved to --output-bag at the end.
   const std::string est_bag_path = o.out_dir + "/.estimates-" + tag + ".bag";
+  const bool write_bag = !o.output_bag.empty() && !o.extract_only;
   rosbag::Bag out;
-  if (!o.extract_only)
+  if (write_bag)
   {
     try
     {
@@ -713,7 +683,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   {
     if (out.isOpen())
       out.close();
-    fs::remove(est_bag_path, ec);
+    if (write_bag)
+      fs::remove(est_bag_path, ec);
   };
 
   unsigned hw = std::thread::hardware_concurrency();
@@ -746,6 +717,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double* cpu_features = &cpu["feature_map"];
   double* cpu_post = &cpu["post"];
   // The estimates bag's topics, alive as long as the sink that writes them.
+  // The series round_errors would read from the estimates bag, for metrics.json (round_metrics.h).
+  RunSeries series;
   const std::string out_odometry = "/ardrone_ekf/odometry", out_pose = "/localizer/pose",
                     out_result = "/localizer/result", out_truth = kTruth, out_status = kStatus;
   OrderedSink sink(1024);
@@ -765,6 +738,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   // topic that would not outlive the sink does not compile.
   auto write = [&](const std::string* topic, double stamp_s, auto msg)
   {
+    if (!write_bag)
+      return;
     CpuScope c(cpu_post);
     ros::Time t;
     t.fromSec(std::max(stamp_s, 1e-6));
@@ -795,6 +770,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       CpuScope c(cpu_ekf);
       odom = ardrone_ekf::toOdometry(ekf->stateAt(t), ekf_cfg.node.map_frame, ekf_cfg.node.base_frame, gyro_cov);
     }
+    recordEstimate(&series, odom);
     write(&out_odometry, t, std::move(odom));
     ++sum.odometry;
   };
@@ -868,10 +844,13 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         if (r.status == ardrone_ekf::Status::kApplied || r.status == ardrone_ekf::Status::kReanchored)
           ++sum.fixes_fused;
       }
+      recordFix(&series, pose);
       write(&out_pose, stamp, std::move(pose));
     }
-    write(&out_result, stamp,
-          localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0));
+    ardrone_msgs::LocalizationResult result =
+        localizer::toResultMsg(lo, loc_cfg.core.mode, img.header.stamp, loc_cfg.node.map_frame, 0.0);
+    recordResult(&series, result);
+    write(&out_result, stamp, std::move(result));
   };
 
   auto processFrame = [&](Pending& p)
@@ -1040,18 +1019,18 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     else if (p.truth)
     {
       sum.has_truth = true;
+      recordTruth(&series, *p.truth);
       write(&out_truth, p.stamp_s, p.truth);
     }
     else if (p.status)
     {
+      recordStatus(&series, p.stamp_s, *p.status);
       write(&out_status, p.stamp_s, p.status);
       // mapping_rounds' rule on round_errors' round boundaries: round r ends once target k > r * M / rounds.
-      const std::string& s = p.status->data;
-      const std::size_t at = s.find("target ");
-      int k = 0, m = 0;
-      if (at != std::string::npos && std::sscanf(s.c_str() + at, "target %d/%d", &k, &m) == 2 && m > 0)
+      std::int64_t k = 0, m = 0;
+      if (parseTarget(p.status->data, &k, &m) && m > 0)
       {
-        status_total = m;
+        status_total = static_cast<int>(m);
         if (mapping && o.mapping_rounds > 0 && o.mapping_rounds < o.rounds &&
             k > static_cast<double>(o.mapping_rounds) * m / o.rounds)
         {
@@ -1242,7 +1221,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
 
   // Outputs: the map directory through a temporary directory swapped in whole; a good map is never replaced
   // by a partial one.
-  out.close();
+  if (out.isOpen())
+    out.close();
   const std::string map_final = o.out_dir + "/map";
   const std::string map_tmp = o.out_dir + "/.map.partial-" + tag;
   const std::string map_old = o.out_dir + "/.map.old-" + tag;
@@ -1267,39 +1247,13 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     throw OfflineError(kExitOutput, std::string("writing the maps: ") + e.what());
   }
 
-  // Metrics against ground truth with the live tools' code (round_errors on the estimates bag).
-  int metrics_rc = 0;
+  // Metrics against ground truth: round_errors' figures from the series collected above (no pass over a bag).
+  bool metrics_ok = true;
   if (sum.has_truth)
-  {
-    // round_errors quotes a run only when run_summary.json beside the bag says its pipeline kept up. Offline,
-    // every frame in the bag is processed in order (out-of-order input is counted in offline_summary.json).
-    const std::string summary_path = (fs::path(est_bag_path).parent_path() / "run_summary.json").string();
-    {
-      std::ofstream summary(summary_path);
-      summary << "{\"outcome\": \"offline\", \"localization\": " << (o.localization ? "true" : "false")
-              << ", \"pipeline\": {\"reporting_nodes\": 1, \"clean\": true, "
-                 "\"frames_dropped\": 0, \"frames_late\": 0, \"nodes\": {\"offline_process\": "
-                 "{\"frames_dropped\": 0, \"frames_late\": 0}}}}\n";
-    }
-    std::vector<std::string> argv;
-    if (!o.metrics_command.empty())
-      argv = {o.metrics_command};
-    else if (access(besideExecutable("round_errors").c_str(), X_OK) == 0)
-      argv = {besideExecutable("round_errors")};  // as rosrun finds it, without rosrun's own searching
-    else
-      argv = {"rosrun", "ardrone_tools", "round_errors"};
-    const std::string metrics = o.out_dir + "/metrics.json";
-    fs::remove(metrics, ec);
-    argv.insert(argv.end(),
-                {est_bag_path, "--rounds", std::to_string(o.rounds), "--out", metrics, "--label", "offline"});
-    std::fflush(stdout);
-    metrics_rc = runCommand(argv);
-  }
+    metrics_ok = writeMetrics(series, o.rounds, o.localization, o.out_dir, log);
   else
     log << "offline_process: no " << kTruth << " in the bag: no metrics.json\n";
-  if (o.output_bag.empty())
-    fs::remove(est_bag_path, ec);
-  else
+  if (write_bag)
   {
     fs::rename(est_bag_path, o.output_bag, ec);
     if (ec)  // another file system: copy, then remove the temporary
@@ -1312,8 +1266,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     if (ec)
       throw OfflineError(kExitOutput, "cannot rename the output bag to '" + o.output_bag + "': " + ec.message());
   }
-  if (metrics_rc != 0)
-    throw OfflineError(kExitMetrics, "maps written to " + map_final + ", but the metrics (round_errors) failed");
+  if (!metrics_ok)
+    throw OfflineError(kExitMetrics, "maps written to " + map_final + ", but the metrics failed");
   return sum;
 }  // NOLINT(readability/fn_size)
 

@@ -23,7 +23,7 @@ struct OfflineOptions
   std::string map_dir;            // map directory loaded at start ("" = start empty)
   bool mapping = true;            // update the maps (from the start)
   bool localization = true;       // the localizer runs and the EKF fuses its fixes (off: no localizer at all)
-  std::string output_bag;         // estimates for rviz ("" = none; a temporary one is used for the metrics)
+  std::string output_bag;         // estimates for rviz ("" = none written; the metrics do not need it)
   int rounds = 1;                 // rounds of the flight (metrics per round; mapping switch)
   int mapping_rounds = 1;         // mapping off once this many rounds are flown (0 = never), as sim.launch
   int threads = 0;                // extraction workers (0 = the machine's cores)
@@ -32,7 +32,6 @@ struct OfflineOptions
   bool has_initial_pose = false;
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
-  std::string metrics_command;  // runs the per-round metrics on a bag ("" = rosrun localizer round_errors)
   std::string localizer_mode;   // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
 };
 

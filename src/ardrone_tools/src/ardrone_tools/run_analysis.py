@@ -4,6 +4,11 @@ autopilot's flight, and whether the run's pipeline kept up (RESULTS/run_summary.
 Rounds: the autopilot's status ("... target k/M ..."): round r ends when k first passes r * M / rounds.
 Only samples with the drone above min_altitude count. The localized fraction is the share of
 /localizer/result frames (one per frame with features) that gave a fix.
+
+offline_process computes the same figures in C++ while it runs (include/ardrone_tools/round_metrics.h:
+no second pass over a bag); this module serves the live runs, the plots and the experiments. The two
+are kept equal bit for bit by test_offline_processor (MetricsAreRoundErrorsBitForBit, which runs
+round_errors on offline_process's estimates bag): a change to the figures here goes there too.
 """
 import bisect
 import json

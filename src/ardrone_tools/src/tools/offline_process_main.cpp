@@ -15,7 +15,7 @@ const char kUsage[] =
     "                       [--initial-pose X,Y,Z,YAW] [--threads N] [--reorder-window S] [--extract-only]\n           "
     "            [--no-progress] [--localizer-mode paper|refined]\n"
     "Writes DIR/map/ (the live mapper's map directory), DIR/offline_summary.json and, when the bag has\n"
-    "/ground_truth/odometry, DIR/metrics.json (localizer's round_errors, label 'offline').\n"
+    "/ground_truth/odometry, DIR/metrics.json (round_errors' figures, label 'offline').\n"
     "Exit codes: 0 ok, 1 usage or configuration, 2 no bag, 3 corrupt or truncated bag, 4 no usable\n"
     "camera images, 5 output not written, 6 maps written but the metrics failed.\n";
 
@@ -114,8 +114,6 @@ int main(int argc, char** argv)
       o.progress = false;
     else if (a == "--localizer-mode")
       o.localizer_mode = value();
-    else if (a == "--metrics-command")
-      o.metrics_command = value();
     else if (a == "-h" || a == "--help")
     {
       std::cout << kUsage;

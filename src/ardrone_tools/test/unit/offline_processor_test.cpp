@@ -20,6 +20,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/String.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -34,6 +35,7 @@ struct BagSpec
   double duration_s = 3.0;
   bool images = true;
   bool backwards = false;  // a few imu and image messages stamped in the past
+  bool status = false;     // the autopilot's "target k/M" at 10 Hz, k from 0 to M = 30 over the flight
 };
 
 std::string tempDir(const std::string& name)
@@ -91,6 +93,12 @@ void writeBag(const std::string& path, const BagSpec& spec)
     truth.pose.pose.orientation.w = 1.0;
     if (i % 2 == 0)
       bag.write("/ground_truth/odometry", stamp, truth);
+    if (spec.status && i % 20 == 0)
+    {
+      std_msgs::String st;
+      st.data = "flying: target " + std::to_string(i * 30 / steps) + "/30 (" + std::to_string(i) + ")";
+      bag.write("/autopilot/status", stamp, st);
+    }
     if (i % 8 == 0)
     {
       sensor_msgs::Range r;
@@ -258,7 +266,6 @@ TEST(OfflineProcessor, LocalizationOffRunsNoLocalizer)
   ardrone_tools::OfflineOptions o = options(dir + "/in.bag", dir + "/off");
   o.localization = false;
   o.output_bag = dir + "/off_estimates.bag";
-  o.metrics_command = "true";  // round_errors itself is run by the other cases
   ardrone_tools::OfflineSummary s;
   ASSERT_NO_THROW(s = ardrone_tools::runOffline(o, log)) << log.str();
   EXPECT_FALSE(s.localization);
@@ -286,11 +293,50 @@ TEST(OfflineProcessor, LocalizationOffRunsNoLocalizer)
   o = options(dir + "/noimages.bag", dir + "/dr");
   o.localization = false;
   o.mapping = false;
-  o.metrics_command = "true";
   ASSERT_NO_THROW(s = ardrone_tools::runOffline(o, log)) << log.str();
   EXPECT_EQ(s.frames, 0u);
   EXPECT_EQ(s.cells, 0u);
   EXPECT_GT(s.odometry, 100u);
   EXPECT_TRUE(fs::exists(dir + "/dr/offline_summary.json"));
+  fs::remove_all(dir);
+}
+
+// metrics.json is computed in the processor (round_metrics.h) from what it writes to the estimates bag; the
+// Python round_errors, which the live runs use, run on that bag must give the same file byte for byte: the
+// same figures to the last bit (localization on, three rounds split by the autopilot's status; and
+// localization off, where the fixes' figures are NaN).
+TEST(OfflineProcessor, MetricsAreRoundErrorsBitForBit)
+{
+  const std::string dir = tempDir("metrics");
+  BagSpec spec;
+  spec.status = true;
+  writeBag(dir + "/in.bag", spec);
+  for (const bool localization : {true, false})
+  {
+    const std::string out = dir + (localization ? "/on" : "/off");
+    std::ostringstream log;
+    ardrone_tools::OfflineOptions o = options(dir + "/in.bag", out);
+    o.localization = localization;
+    o.rounds = 3;
+    o.output_bag = out + "/run.bag";
+    ardrone_tools::OfflineSummary s;
+    ASSERT_NO_THROW(s = ardrone_tools::runOffline(o, log)) << log.str();
+    if (localization)
+    {
+      EXPECT_GT(s.fixes, 5u);
+    }
+    const std::string cmd = "PYTHONPATH=" ARDRONE_TOOLS_PYTHON_DIR
+                            ":$PYTHONPATH /usr/bin/python3 " ARDRONE_TOOLS_SCRIPTS_DIR "/round_errors " +
+                            out + "/run.bag --rounds 3 --label offline --out " + out + "/python.json > " + out +
+                            "/python.log 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\n" << filesUnder(out)["python.log"];
+    const auto files = filesUnder(out);
+    const std::string& cpp = files.at("metrics.json");
+    EXPECT_EQ(cpp, files.at("python.json"));
+    // Three rounds, each with samples; the fixes' figures are numbers exactly when the localizer ran.
+    EXPECT_NE(cpp.find("\"round\": 3"), std::string::npos);
+    EXPECT_EQ(cpp.find("\"samples\": 0,"), std::string::npos);
+    EXPECT_EQ(cpp.find("\"fix_rms_xy_m\": NaN") == std::string::npos, localization) << cpp;
+  }
   fs::remove_all(dir);
 }
