@@ -71,7 +71,7 @@ target_compile_definitions(calibrate_ekf PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARD
 
 # The offline processor: a bag through the EKF, extractor, maps and localizer cores, no ROS master (rosbag
 # API and the nodes' message conversions; extraction in a worker pool ahead of the sequential estimator).
-add_library(${PROJECT_NAME}_offline src/offline_processor.cpp src/offline_metrics.cpp)
+add_library(${PROJECT_NAME}_offline src/offline_metrics.cpp src/offline_processor.cpp)
 target_link_libraries(${PROJECT_NAME}_offline ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES} pthread)
 target_compile_options(${PROJECT_NAME}_offline PRIVATE ${OUR_WARNINGS})
 add_dependencies(${PROJECT_NAME}_offline ${catkin_EXPORTED_TARGETS})

@@ -32,7 +32,7 @@ struct OfflineOptions
   bool has_initial_pose = false;
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
-  std::string localizer_mode;   // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
+  std::string localizer_mode;  // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
 };
 
 // A run that cannot produce an output: what() is the message, code() the process exit code.
