@@ -139,7 +139,8 @@ struct Extraction
   cv::Mat rgb;
   bool rgb_ok = false;
   std::string error;
-  double cpu_s = 0.0;  // the worker's CPU time on this frame
+  double cpu_s = 0.0;          // the worker's CPU time on this frame
+  double convert_cpu_s = 0.0;  // of which the message conversions and the RGB image (not in --extract-only)
 };
 
 // What the workers make of a frame besides its features: the localizer's frame, the mapper's feature set and
@@ -212,6 +213,7 @@ private:
     out.keypoints = features.keypoints.size();
     if (!(convert.localizer || convert.mapper) || out.status != visual_map::ExtractStatus::kOk)
       return out;
+    CpuScope convert_cpu(&out.convert_cpu_s);
     if (convert.mapper && bgr)
     {
       cv::cvtColor(image->image, out.rgb, cv::COLOR_BGR2RGB);
@@ -857,6 +859,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   {
     const Extraction& x = p.extraction.get();
     cpu["extraction"] += x.cpu_s;
+    cpu["extraction_conversions"] += x.convert_cpu_s;
     ++sum.frames;
     if (x.status != visual_map::ExtractStatus::kOk)
     {

@@ -83,7 +83,8 @@ struct OfflineSummary
   double wall_s = 0.0;  // not written to the summary file (it would break bit-identity)
   // CPU time (s) per stage, not written either: the estimator thread's "read" (bag reading, decoding),
   // "ekf", "localizer", "feature_map", "post" (handing messages to the sink), the sink thread's "sink"
-  // (texture and elevation maps, writing the estimates bag) and the workers' "extraction".
+  // (texture and elevation maps, writing the estimates bag) and the workers' "extraction" (of which
+  // "extraction_conversions": the nodes' message conversions and the RGB image, which --extract-only skips).
   std::map<std::string, double> cpu_s;
   bool has_truth = false;
   std::string json() const;  // deterministic: no wall-clock figures
