@@ -23,7 +23,7 @@ struct OfflineOptions
   std::string map_dir;            // map directory loaded at start ("" = start empty)
   bool mapping = true;            // update the maps (from the start)
   bool localization = true;       // the localizer runs and the EKF fuses its fixes (off: no localizer at all)
-  std::string output_bag;         // estimates for rviz ("" = none; a temporary one is used for the metrics)
+  std::string output_bag;         // estimates for rviz ("" = none written; the metrics do not need it)
   int rounds = 1;                 // rounds of the flight (metrics per round; mapping switch)
   int mapping_rounds = 1;         // mapping off once this many rounds are flown (0 = never), as sim.launch
   int threads = 0;                // extraction workers (0 = the machine's cores)
@@ -32,8 +32,7 @@ struct OfflineOptions
   bool has_initial_pose = false;
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
-  std::string metrics_command;  // runs the per-round metrics on a bag ("" = rosrun localizer round_errors)
-  std::string localizer_mode;   // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
+  std::string localizer_mode;  // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
 };
 
 // A run that cannot produce an output: what() is the message, code() the process exit code.
@@ -84,7 +83,8 @@ struct OfflineSummary
   double wall_s = 0.0;  // not written to the summary file (it would break bit-identity)
   // CPU time (s) per stage, not written either: the estimator thread's "read" (bag reading, decoding),
   // "ekf", "localizer", "feature_map", "post" (handing messages to the sink), the sink thread's "sink"
-  // (texture and elevation maps, writing the estimates bag) and the workers' "extraction".
+  // (texture and elevation maps, writing the estimates bag) and the workers' "extraction" (of which
+  // "extraction_conversions": the nodes' message conversions and the RGB image, which --extract-only skips).
   std::map<std::string, double> cpu_s;
   bool has_truth = false;
   std::string json() const;  // deterministic: no wall-clock figures
