@@ -6,7 +6,9 @@ one run maps and saves RESULTS/map; then
   (d) offline: the map-reuse run's bag (recorded with its images) through offline_process on the same
       map localizes the frames and reaches the live run's error (the offline processor computes the
       experiments' numbers, so it must not localize worse than the live stack).
-Each run is its own roslaunch on a free port (about 40 s wall each, 2 min for the module)."""
+Each run is its own roslaunch on a free port (about 40 s wall each, 2 min for the module), in lockstep:
+the simulator waits for the pipeline after each frame, so a loaded machine slows the runs down but
+does not change which frames are localized."""
 import math
 import os
 import socket
@@ -27,9 +29,10 @@ MIN_LOCALIZED = 0.5          # map reuse: share of frames with a fix
 FIRST_FIX_WITHIN_FRAMES = 30  # map reuse: first fix among the first frames with features
 RELOCALIZED_WITHIN_FRAMES = 150  # kidnapped: first whole-map fix (10 s of a 15 fps camera)
 KIDNAPPED_MAX_RMS_XY_M = 0.15    # kidnapped: after the EKF re-anchored (error first below 0.3 m) + 2 s
-# Offline against live on the same flight and map. The live localizer drops frames on a loaded machine
-# (each dropped frame is one it did not try), offline processes every frame: its fraction must reach the
-# live one's minus 0.1, and its RMS error the live one's plus 3 cm. Measured: see the package README.
+# Offline against live on the same flight and map. In lockstep the live localizer tries every frame
+# too (one not done within the lockstep timeout is counted late), but its EKF sees them at slightly
+# different moments than offline: the offline fraction must reach the live one's minus 0.1, and its
+# RMS error the live one's plus 3 cm. Measured: see the package README.
 OFFLINE_FRACTION_MARGIN = 0.10
 OFFLINE_RMS_MARGIN_M = 0.03
 
@@ -45,8 +48,8 @@ def fly(results, *args, images=False):
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     cmd = ["roslaunch", "-p", str(port), os.path.join(SUITE, "launch", "sim.launch"), "world:=gym",
            "flight_file:=" + FLIGHT, "rounds:=1", "speed:=1.0", "images:=%s" % str(images).lower(),
-           "results:=" + str(results), "timeout_s:=150"] + list(args)
-    proc = subprocess.run(cmd, env=env, timeout=200, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+           "results:=" + str(results), "lockstep:=true", "timeout_s:=300"] + list(args)
+    proc = subprocess.run(cmd, env=env, timeout=400, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert proc.returncode == 0, proc.stdout[-4000:]
     pipeline = run_analysis.pipeline_of(str(results))
     sys.stderr.write("%s: pipeline %s\n" % (results, run_analysis.pipeline_verdict(pipeline)[1]))
