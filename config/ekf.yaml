@@ -97,11 +97,11 @@ velocity_xy_correlation_s: 0.05
 # correlation time velocity_xy_correlation_s and the message's variance; the reading is velocity + error
 # + a white floor of 1 % of the variance) instead of the inflation above. The inflation has the error's
 # low-frequency power, which is all the velocity's own integration needs, but 1 + 2 tau / dt (20) times
-# its power above 1 / tau: over long dead reckoning the heading uncertainty then couples with that
-# too-large fast noise and the position covariance comes out 2-4 times too large at the 8-shape's round
-# ends (ardrone_ekf README "Consistency"). Measured with the state: consistent with the accelerometer
-# off (fuse_accel: false), overconfident with it on; not yet the shipped choice. Default: false.
-velocity_error_state: false
+# its power above 1 / tau, so the filter cannot tell a smooth error from motion; the states are the exact
+# model at every frequency. Shipped: true, with the accelerometer fused (ardrone_ekf README
+# "Consistency over ten rounds": 24 runs per world, every round at least 99 % within 3 sigma, at most
+# 80 % within 1 sigma, NEES 1.5-1.9). Default: false.
+velocity_error_state: true
 tilt_sigma_rad: 0.01
 imu_yaw_sigma_rad: 0.01
 # true = the onboard yaw's variance is the message's when it carries one, as for the other inputs; false =
@@ -136,9 +136,14 @@ fuse_pose: true
 # fixes the heading is unobservable from them (turning the whole track turns velocity and acceleration
 # alike), yet an EKF linearised at successive estimates draws spurious heading information from them:
 # over ten 8-shape rounds of dead reckoning its yaw sigma stalled at 0.05 rad while the error reached
-# 0.4 rad. false = the heading states are "consider" states of those updates (Schmidt-Kalman: not
-# corrected, their covariance with everything else carried in full). Fixes still correct the heading.
-# Default: false.
+# 0.4 rad. false = the velocity and the accelerometer measure the motion in the frame of the estimated
+# yaw (their models have no yaw column, and the heading states are not corrected by them), and the yaw
+# error enters where the motion is integrated: the displacement v dt + a dt^2 / 2 is turned by it
+# (position-yaw terms of the prediction). The former way, the heading as a consider state of those
+# updates (Schmidt-Kalman), still drew the spurious information into the position through the
+# position-yaw covariance: with the yaw sigma at 0.1 rad and no yaw error at all, ten rounds ended 1.1 m
+# (3.0 m with the velocity-error states and the accelerometer) off instead of 0.35 m. Fixes still
+# correct the heading. Default: false.
 heading_from_motion: false
 # Frame of /ardrone/velocity: "heading" = horizontal body frame (x forward, y left, rotated by the yaw
 # only), which is what the AR.Drone reports; "body" = base_link, rotated by the full attitude.

@@ -395,6 +395,16 @@ Prediction Ekf::predict(FilterState& s, double stamp_s, const Eigen::Vector3d* g
     Q(vi, ai) = Q(ai, vi) = q * dt2 / 2.0;
     Q(ai, ai) = q * dt;
   }
+  if (!params_.heading_from_motion)
+  {
+    // The velocity and the accelerometer are measured in the heading (or body) frame, so the motion is
+    // known in the frame of the estimated yaw: a yaw error turns the displacement by itself, p' = p +
+    // Rz(yaw) (v_h dt + a_h dt^2 / 2). That is where the heading enters the dead reckoning (the motion
+    // updates do not see it, see updateVelocity()).
+    const Eigen::Vector3d step = v * dt + 0.5 * acc * dt2;
+    F(kPx, kYaw) = -step.y();
+    F(kPy, kYaw) = step.x();
+  }
   Q.block<3, 3>(kRoll, kRoll) = E * E.transpose() * (params_.gyro_noise_radps * params_.gyro_noise_radps * dt);
   Q(kSurface, kSurface) = params_.surface_drift_mps * params_.surface_drift_mps * dt;
 
@@ -587,7 +597,10 @@ UpdateResult Ekf::updateAccel(FilterState& s, const AccelMeasurement& m, double 
   Hfull.block<3, 3>(0, kAx) = R.transpose();
   Hfull.col(kRoll) = dr.transpose() * f_world;
   Hfull.col(kPitch) = dp.transpose() * f_world;
-  Hfull.col(kYaw) = dy.transpose() * f_world;
+  if (params_.heading_from_motion)
+  {
+    Hfull.col(kYaw) = dy.transpose() * f_world;
+  }
   MeasVec nu(sel.count);
   MeasJac H(sel.count, kStateSize);
   for (int i = 0; i < sel.count; ++i)
@@ -691,6 +704,15 @@ UpdateResult Ekf::updateVelocity(FilterState& s, const VelocityMeasurement& m, d
       Hfull->col(kRoll) = dr.transpose() * v;
       Hfull->col(kPitch) = dp.transpose() * v;
       Hfull->col(kYaw) = dy.transpose() * v;
+    }
+    if (!params_.heading_from_motion)
+    {
+      // The heading is not corrected by motion; the motion is then known in the frame of the estimated
+      // yaw, and the yaw error enters where the motion is integrated (predict()). A yaw column here,
+      // evaluated at estimates that every update moves, makes the unobservable rotation of the whole track
+      // look observable: with the heading a consider state that spurious information still went into the
+      // position, through the position-yaw covariance (ardrone_ekf README, "Consistency").
+      Hfull->col(kYaw).setZero();
     }
     if (velocityErrorStates())
     {

@@ -84,8 +84,11 @@ struct EkfParams
   // Without fixes the heading is unobservable from them (turning the whole track turns velocity and
   // acceleration alike), and an EKF linearised at successive estimates still draws spurious heading
   // information from them: over ten 8-shape rounds of dead reckoning its yaw sigma stalled at 0.05 rad
-  // while the error reached 0.4 rad. false = the heading states are "consider" states of those updates
-  // (Schmidt-Kalman: not corrected, their covariance carried in full, Joseph form).
+  // while the error reached 0.4 rad. false = those updates measure the motion in the frame of the
+  // estimated yaw (no yaw column in their models; the heading states are not corrected by them) and the
+  // yaw error turns the displacement in the prediction (position-yaw terms of F). The former consider
+  // states (a yaw column, zero gain rows) still drew the spurious information into the position through
+  // the position-yaw covariance.
   bool heading_from_motion = false;
   // Frame of the velocity measurement: "heading" (horizontal body frame: x forward, y left, rotated by
   // yaw only, as the AR.Drone reports it) or "body" (base_link, rotated by the full attitude).

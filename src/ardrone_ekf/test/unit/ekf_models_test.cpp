@@ -120,6 +120,78 @@ TEST(Predict, YawOffsetVarianceFollowsTheGaussMarkovDriftIntegral)
               2e-3 * (sig * sig * 25.0));
 }
 
+TEST(Predict, YawErrorTurnsTheDisplacement)
+{
+  // The motion is measured in the frame of the estimated yaw: a yaw error turns the displacement, so
+  // the position-yaw covariance comes from the prediction, J v t var(yaw) (J: a quarter turn).
+  EkfParams params = baseParams();
+  params.initial_sigma_yaw_rad = 0.1;
+  Ekf ekf(params);
+  FilterState s = ekf.initialState(0.0);
+  const double yaw = params.initial_pose[3];
+  s.x(kVx) = std::cos(yaw);
+  s.x(kVy) = std::sin(yaw);
+  for (int i = 1; i <= 200; ++i)
+  {
+    ASSERT_EQ(ekf.predict(s, 0.005 * i), Prediction::kPredicted);
+  }
+  const double var = 0.1 * 0.1;
+  EXPECT_NEAR(s.P(kPx, kYaw), -std::sin(yaw) * var, 0.03 * var);
+  EXPECT_NEAR(s.P(kPy, kYaw), std::cos(yaw) * var, 0.03 * var);
+  // With the heading corrected by the motion updates instead, the prediction has no such term.
+  params.heading_from_motion = true;
+  const Ekf from_motion(params);
+  FilterState m = from_motion.initialState(0.0);
+  m.x = s.x;
+  m.x.segment<3>(kPx) = Eigen::Vector3d(1.0, 2.0, 0.8);
+  for (int i = 1; i <= 200; ++i)
+  {
+    ASSERT_EQ(from_motion.predict(m, 0.005 * i), Prediction::kPredicted);
+  }
+  EXPECT_NEAR(m.P(kPy, kYaw), 0.0, 1e-12);
+}
+
+TEST(Velocity, MotionUpdatesDoNotDependOnTheYawUncertainty)
+{
+  // The velocity and accelerometer models have no yaw column: how uncertain the heading is must not
+  // change what they do to the other states (the heading is unobservable from them; a yaw column
+  // evaluated at moving estimates made it look observable and moved the position).
+  FilterState after[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    EkfParams params = baseParams();
+    params.initial_sigma_yaw_rad = k == 0 ? 0.001 : 0.2;
+    params.velocity_error_state = true;
+    Ekf ekf(params);
+    FilterState s = ekf.initialState(0.0);
+    s.x(kVx) = 1.0;
+    for (int i = 1; i <= 100; ++i)
+    {
+      ASSERT_EQ(ekf.predict(s, 0.005 * i), Prediction::kPredicted);
+      VelocityMeasurement v;
+      v.stamp_s = 0.005 * i;
+      v.velocity_mps = Eigen::Vector3d(std::cos(0.3) + 0.05, -std::sin(0.3) + 0.04, 0.0);
+      v.cov = Eigen::Vector3d(1e-3, 1e-3, 1e-4).asDiagonal();
+      ASSERT_EQ(ekf.update(s, v).outcome, Outcome::kApplied);
+      AccelMeasurement a;
+      a.stamp_s = v.stamp_s;
+      a.accel_mps2 = Eigen::Vector3d(0.3, -0.2, params.gravity_mps2);
+      ASSERT_EQ(ekf.update(s, a).outcome, Outcome::kApplied);
+    }
+    after[k] = s;
+  }
+  for (int i : {kPx, kPy, kVx, kVy, kAx, kAy, kVelErrX, kVelErrY})
+  {
+    EXPECT_NEAR(after[0].x(i), after[1].x(i), 1e-7) << "state " << i;
+    if (i != kPx && i != kPy)
+    {
+      EXPECT_NEAR(after[0].P(i, i), after[1].P(i, i), 1e-7 * after[0].P(i, i)) << "state " << i;
+    }
+  }
+  // The yaw uncertainty still reaches the position, through the prediction.
+  EXPECT_GT(after[1].P(kPy, kPy), after[0].P(kPy, kPy) + 1e-4);
+}
+
 TEST(Predict, GyroRotatesAttitudeAndWrapsYaw)
 {
   Ekf ekf(baseParams());
