@@ -26,15 +26,23 @@ bridge:
   # ---- Sonar (/ardrone/sonar, sensor_msgs/Range). The legacy Navdata has no raw echo: the range is
   # made from altd, the onboard fused altitude (blind to boxes, unlike this suite's driver's raw
   # echo), taken as base_link's height above the floor (as the suite's simulator reports it; 0 when
-  # landed, then no range is published): range = altd / (cos roll cos pitch) + sonar_mount_z_m.
+  # landed, then no range is published). The range is the first echo of the sonar's cone over a flat
+  # floor: the sonar's height (altd + sonar_mount_z_m cos tilt) over cos(max(0, tilt - fov / 2)), tilt
+  # the beam's angle to the vertical (cos tilt = cos roll cos pitch): what the simulator's sonar returns
+  # and the EKF's cone model (sonar_cone_half_angle_rad) expects; a pencil beam (altd / cos tilt) reads
+  # 1.6 cm more at 0.2 rad and 0.8 m.
   # Height of the sonar in base_link (m, <= 0: below), as config/frames.yaml's sonar_link.
   # Default: -0.03.
   sonar_mount_z_m: -0.03
   # Highest rate, Hz: the sonar pings at 25 Hz while 200 Hz navdata repeats it. 0 = every navdata
   # message. Default: 25.0.
   sonar_rate_hz: 25.0
-  # Beam width (rad), valid range (m); as config/driver.yaml. Defaults: 0.45, 0.2, 6.0.
-  sonar_field_of_view_rad: 0.45
+  # Beam width (rad): the published field_of_view, and twice the half angle of the cone above. 0.52 =
+  # twice the EKF's sonar_cone_half_angle_rad (and the simulator's cone), so that the EKF reads altd
+  # back at any tilt. No public data sheet gives the AR.Drone's beam width (src/ardrone_tools/README.md,
+  # "ardrone_autonomy bags"); for a real drone measure it and set it here and in config/ekf.yaml alike.
+  # Valid range (m) as config/driver.yaml. Defaults: 0.52, 0.2, 6.0.
+  sonar_field_of_view_rad: 0.52
   sonar_min_range_m: 0.2
   sonar_max_range_m: 6.0
 

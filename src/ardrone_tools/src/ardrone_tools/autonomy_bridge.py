@@ -96,7 +96,7 @@ DEFAULTS = {
     "altd_unit_m": 0.001,
     "gravity_mps2": 9.80665,
     "sonar_rate_hz": 25.0,
-    "sonar_field_of_view_rad": 0.45,
+    "sonar_field_of_view_rad": 0.52,
     "sonar_min_range_m": 0.2,
     "sonar_max_range_m": 6.0,
     "sonar_mount_z_m": -0.03,
@@ -107,6 +107,15 @@ DEFAULTS = {
     "bottom_calibration": "",
     "front_calibration": "",
 }
+
+
+def sonar_first_echo(altitude, tilt_cos, mount_z, half_angle):
+    """Range of the first echo over a flat floor: base_link `altitude` above it, the beam tilted by
+    acos(tilt_cos) from the vertical, the sonar `mount_z` (<= 0) below base_link along the body's z,
+    a cone of `half_angle` (rad): the sonar's height over the cosine of the tilt less the half angle
+    (1 while the cone contains the vertical)."""
+    tilt = math.acos(max(-1.0, min(1.0, tilt_cos)))
+    return (altitude + mount_z * tilt_cos) / math.cos(max(0.0, tilt - half_angle))
 
 
 def check_params(params):
@@ -349,8 +358,10 @@ class Bridge(object):
         # The legacy message has no raw echo, only the fused altitude (blind to boxes); at most
         # sonar_rate_hz of it, so that one 25 Hz echo repeated in 200 Hz packets counts once.
         # altd is taken as base_link's height above the floor (0 when landed: then no range), as
-        # the suite's simulator reports it; the range is what a sonar at sonar_mount_z_m below
-        # base_link, beam along the body's -z, would measure: altd / (cos roll cos pitch) + mount.
+        # the suite's simulator reports it; the range is the first echo a sonar at sonar_mount_z_m
+        # below base_link, beam along the body's -z, would return: the part of its cone (half angle
+        # sonar_field_of_view_rad / 2) nearest the vertical, the height over cos(max(0, tilt - half
+        # angle)), as the simulator's sonar and the EKF's cone model have it (not a pencil beam).
         min_period = 1.0 / self.p["sonar_rate_hz"] if self.p["sonar_rate_hz"] > 0.0 else 0.0
         tilt_cos = math.cos(out.roll) * math.cos(out.pitch)
         if out.altitude > 0.0 and tilt_cos > 0.1 and (
@@ -363,7 +374,8 @@ class Bridge(object):
             sonar.field_of_view = self.p["sonar_field_of_view_rad"]
             sonar.min_range = self.p["sonar_min_range_m"]
             sonar.max_range = self.p["sonar_max_range_m"]
-            sonar.range = out.altitude / tilt_cos + self.p["sonar_mount_z_m"]
+            sonar.range = sonar_first_echo(out.altitude, tilt_cos, self.p["sonar_mount_z_m"],
+                                           0.5 * self.p["sonar_field_of_view_rad"])
             result.append((OUT_SONAR, sonar))
         if self.imu_from_navdata:
             result.append((OUT_IMU, self._imu_of_navdata(out, phys)))

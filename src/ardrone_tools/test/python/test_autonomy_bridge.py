@@ -12,7 +12,7 @@ import rosbag
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import autonomy_bags as ab  # noqa: E402
 
-from ardrone_tools.autonomy_bridge import OUT_SONAR, Bridge, check_params  # noqa: E402
+from ardrone_tools.autonomy_bridge import OUT_SONAR, Bridge, check_params, sonar_first_echo  # noqa: E402
 from ardrone_tools.autonomy_io import convert_bag, decode  # noqa: E402
 
 SUITE = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", ".."))
@@ -135,9 +135,13 @@ def test_sonar_is_altd_at_most_25_hz(converted):
     assert rate == pytest.approx(15.0 if mode == "demo" else 25.0, rel=0.05)
     for _, m in sonar:
         s = ab.truth(m.header.stamp.to_sec() - ab.T0)
-        # What a sonar 3 cm below base_link measures along the tilted beam (altd = base height).
-        expected = s["altitude"] / (math.cos(s["roll"]) * math.cos(s["pitch"])) - 0.03
+        # The first echo of a sonar 3 cm below base_link (altd = base height): from the part of its
+        # cone (half angle: half the field of view) nearest the vertical.
+        c = math.cos(s["roll"]) * math.cos(s["pitch"])
+        off_cone = max(0.0, math.acos(c) - 0.5 * m.field_of_view)
+        expected = (s["altitude"] - 0.03 * c) / math.cos(off_cone)
         assert m.range == pytest.approx(expected, abs=6e-4)
+        assert m.field_of_view == pytest.approx(0.52)
         assert m.radiation_type == m.ULTRASOUND and m.min_range < m.range < m.max_range
 
 
@@ -184,9 +188,26 @@ def test_altd_unit_is_a_parameter():
     out = dict(Bridge({"altd_unit_m": 0.01}).convert("/ardrone/navdata", n))
     assert out["/ardrone/navdata"].altitude == pytest.approx(0.8)
     tilt_cos = math.cos(out["/ardrone/navdata"].roll) * math.cos(out["/ardrone/navdata"].pitch)
-    assert out["/ardrone/sonar"].range == pytest.approx(0.8 / tilt_cos - 0.03)
+    assert math.acos(tilt_cos) < 0.26  # within the cone: the echo comes from straight below
+    assert out["/ardrone/sonar"].range == pytest.approx(0.8 - 0.03 * tilt_cos)
     n.altd = 0  # landed: ardrone_autonomy reports 0, no echo to publish
     assert OUT_SONAR not in dict(Bridge().convert("/ardrone/navdata", n))
+
+
+def test_sonar_range_is_the_first_echo_of_its_cone():
+    # Tilted 0.2 rad at 0.8 m: inside the 0.26 rad half angle the first echo comes from straight
+    # below (0.8 m less the mount), where a pencil beam would read 0.8 / cos 0.2 (1.6 cm more).
+    n = ab.autonomy_messages(1.0, "full", ab.navdata_class(), 0)[0][1]
+    n.altd = 800
+    for tilt, fov in ((0.2, 0.52), (0.5, 0.52), (0.2, 1e-9)):  # the last one: nearly a pencil beam
+        n.rotX, n.rotY = math.degrees(tilt), 0.0
+        sonar = dict(Bridge({"sonar_field_of_view_rad": fov}).convert("/ardrone/navdata", n))[OUT_SONAR]
+        expected = (0.8 - 0.03 * math.cos(tilt)) / math.cos(max(0.0, tilt - 0.5 * fov))
+        assert sonar.range == pytest.approx(expected, abs=1e-6)
+        assert sonar.field_of_view == pytest.approx(fov)
+    # 0.2 rad: the cone's echo against the pencil beam's.
+    assert sonar_first_echo(0.8, math.cos(0.2), 0.0, 0.26) == pytest.approx(0.8)
+    assert sonar_first_echo(0.8, math.cos(0.2), 0.0, 0.0) - 0.8 == pytest.approx(0.016, abs=5e-4)
 
 
 def test_refuses_what_it_cannot_convert_and_writes_nothing(tmp_path):

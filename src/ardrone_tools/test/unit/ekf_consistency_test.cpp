@@ -25,11 +25,18 @@ constexpr int kRuns = 6;
 // filter's variance is off by more than a factor of about 1.75 (or 2 too large).
 constexpr double kNeesLow = 1.0;
 constexpr double kNeesHigh = 3.5;
-// At most this share within 1 sigma (a consistent 2-D covariance: 63-68 %). The issue asks for 80 %;
-// measured over these 12 runs the filter is somewhat conservative (NEES 1.1-1.6, 72-89 % within 1
-// sigma per round; README "Consistency"), so the bound is 0.92: it still fails a covariance
-// inflated twice over (NEES 1: 86 % for an isotropic error, and more late in the flight).
-constexpr double kWithin1SigmaMax = 0.92;
+// At most this share within 1 sigma (a consistent 2-D covariance: 63-68 %), the issue's bound, over
+// all rounds of the 12 runs. The shipped model (velocity-error states, accelerometer fused, the
+// heading's error entering through the prediction) gives 63-80 % per round over 24 runs per world
+// (README "Consistency over ten rounds"); a covariance inflated twice over gives about 86 % early and
+// more later. Per round the 12 runs' share has a sampling spread of about +-13 points (round 1 of these
+// seeds: 87 %, against 72-73 % over 24 runs per world), so a round alone is held to 92 %.
+constexpr double kWithin1SigmaMax = 0.80;
+constexpr double kWithin1SigmaRoundMax = 0.92;
+// The 2-D NEES over all rounds of the 12 runs: 1.64 measured; 2 if consistent, 1.33 for a covariance
+// 1.5 times too large.
+constexpr double kPooledNeesLow = 1.35;
+constexpr double kPooledNeesHigh = 2.7;
 
 std::vector<std::vector<ErrorSample>> monteCarlo(const std::string& world, uint64_t first_seed)
 {
@@ -82,11 +89,20 @@ TEST(EkfConsistency, TenRoundsOfDeadReckoningOnBothWorlds)
       EXPECT_GE(r.within_3sigma, 0.95) << world << " round " << r.round + 1;
     }
   }
+  double in1 = 0.0, nees = 0.0, samples = 0.0;
   for (const RoundStats& r : pooled)
   {
-    EXPECT_LE(r.within_1sigma, kWithin1SigmaMax) << "round " << r.round + 1;
+    EXPECT_LE(r.within_1sigma, kWithin1SigmaRoundMax) << "round " << r.round + 1;
     EXPECT_GT(r.mean_nees, kNeesLow) << "round " << r.round + 1;
     EXPECT_LT(r.mean_nees, kNeesHigh) << "round " << r.round + 1;
+    in1 += r.within_1sigma * static_cast<double>(r.samples);
+    nees += r.mean_nees * static_cast<double>(r.samples);
+    samples += static_cast<double>(r.samples);
   }
+  std::cout << "all rounds, both worlds: " << 100.0 * in1 / samples << " % within 1 sigma, 2-D NEES " << nees / samples
+            << "\n";
+  EXPECT_LE(in1 / samples, kWithin1SigmaMax);
+  EXPECT_GT(nees / samples, kPooledNeesLow);
+  EXPECT_LT(nees / samples, kPooledNeesHigh);
 }
 }  // namespace ardrone_tools
