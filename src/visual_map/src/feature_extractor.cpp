@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -58,6 +59,9 @@ void ExtractorParams::validate() const
     throw std::invalid_argument("max_keypoints must be > 0, got " + std::to_string(max_keypoints));
   if (!(sift_contrast_threshold > 0.0))
     throw std::invalid_argument("sift_contrast_threshold must be > 0, got " + std::to_string(sift_contrast_threshold));
+  if (sift_contrast_reference_pixels < 0)
+    throw std::invalid_argument("sift_contrast_reference_pixels must be >= 0, got " +
+                                std::to_string(sift_contrast_reference_pixels));
   if (orb_fast_threshold < 1 || orb_fast_threshold > 255)
     throw std::invalid_argument("orb_fast_threshold must be in 1..255, got " + std::to_string(orb_fast_threshold));
   if (!(akaze_threshold > 0.0))
@@ -97,6 +101,26 @@ int FeatureExtractor::descriptorLength() const
   return detector_->descriptorSize();
 }
 
+double FeatureExtractor::siftContrastThreshold(const cv::Size& size) const
+{
+  const double pixels = static_cast<double>(size.width) * size.height;
+  if (params_.sift_contrast_reference_pixels == 0 || !(pixels > 0.0))
+    return params_.sift_contrast_threshold;
+  return params_.sift_contrast_threshold * std::sqrt(pixels / params_.sift_contrast_reference_pixels);
+}
+
+cv::Feature2D& FeatureExtractor::detectorFor(const cv::Size& size) const
+{
+  if (params_.type != DetectorType::kSift || siftContrastThreshold(size) == params_.sift_contrast_threshold)
+    return *detector_;
+  if (sized_detector_.empty() || size != sized_for_)
+  {
+    sized_detector_ = cv::SIFT::create(params_.max_keypoints, 3, siftContrastThreshold(size));
+    sized_for_ = size;
+  }
+  return *sized_detector_;
+}
+
 cv::Mat FeatureExtractor::maskFor(const cv::Size& size) const
 {
   if (mask_.empty() && params_.mask_border_px == 0)
@@ -113,10 +137,10 @@ cv::Mat FeatureExtractor::maskFor(const cv::Size& size) const
   return mask;
 }
 
-bool FeatureExtractor::sameInOnePass(const cv::Mat& grey, const cv::Mat& mask, std::vector<cv::KeyPoint>* keypoints,
-                                     cv::Mat* descriptors) const
+bool FeatureExtractor::sameInOnePass(cv::Feature2D& detector, const cv::Mat& grey, const cv::Mat& mask,
+                                     std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) const
 {
-  detector_->detectAndCompute(grey, mask, *keypoints, *descriptors);
+  detector.detectAndCompute(grey, mask, *keypoints, *descriptors);
   if (keypoints->empty() || static_cast<int>(keypoints->size()) > params_.max_keypoints || descriptors->empty())
     return false;
   // Octave -1 (the upsampled image) is stored as 255 in the low byte of KeyPoint::octave.
@@ -147,7 +171,8 @@ ExtractStatus FeatureExtractor::extract(const cv::Mat& image, FrameFeatureSet* o
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
   const cv::Mat mask = maskFor(grey.size());
-  if (params_.type == DetectorType::kSift && sameInOnePass(grey, mask, &keypoints, &descriptors))
+  cv::Feature2D& detector = detectorFor(grey.size());
+  if (params_.type == DetectorType::kSift && sameInOnePass(detector, grey, mask, &keypoints, &descriptors))
   {
     out->keypoints = std::move(keypoints);
     out->descriptors = descriptors;
@@ -155,13 +180,13 @@ ExtractStatus FeatureExtractor::extract(const cv::Mat& image, FrameFeatureSet* o
   }
   descriptors.release();
   if (params_.type != DetectorType::kSift)  // SIFT's keypoints are already there
-    detector_->detect(grey, keypoints, mask);
+    detector.detect(grey, keypoints, mask);
   cv::KeyPointsFilter::retainBest(keypoints, params_.max_keypoints);
   if (static_cast<int>(keypoints.size()) > params_.max_keypoints)
     keypoints.resize(params_.max_keypoints);
   if (keypoints.empty())
     return ExtractStatus::kOk;
-  detector_->compute(grey, keypoints, descriptors);
+  detector.compute(grey, keypoints, descriptors);
   out->keypoints = std::move(keypoints);
   if (!descriptors.empty())
     out->descriptors = descriptors;

@@ -29,9 +29,14 @@ struct ExtractorParams
   DetectorType type = DetectorType::kSift;
   int max_keypoints = 300;                // keypoint budget per frame (the strongest are kept); > 0
   double sift_contrast_threshold = 0.04;  // SIFT contrastThreshold (OpenCV default 0.04); > 0
-  int orb_fast_threshold = 20;            // ORB FAST threshold, grey levels; 1..255
-  double akaze_threshold = 0.001;         // AKAZE detector response threshold; > 0
-  int mask_border_px = 0;                 // keypoints this close to the image border are ignored; >= 0
+  // Frame size (width x height, pixels) sift_contrast_threshold is meant for; a frame of P pixels is
+  // searched with sift_contrast_threshold x sqrt(P / sift_contrast_reference_pixels), so that a camera with
+  // the same field of view but fewer pixels finds about as many keypoints per frame (per m^2 of floor)
+  // instead of a third of them (176x144 against 320x240). 0 = the threshold as given at every size; >= 0.
+  int sift_contrast_reference_pixels = 320 * 240;
+  int orb_fast_threshold = 20;     // ORB FAST threshold, grey levels; 1..255
+  double akaze_threshold = 0.001;  // AKAZE detector response threshold; > 0
+  int mask_border_px = 0;          // keypoints this close to the image border are ignored; >= 0
 
   void validate() const;
 };
@@ -82,17 +87,26 @@ public:
   // Descriptor elements per row for this detector (128, 32 or 61).
   int descriptorLength() const;
 
+  // SIFT contrast threshold a frame of this size is searched with (see
+  // ExtractorParams::sift_contrast_reference_pixels).
+  double siftContrastThreshold(const cv::Size& size) const;
+
 private:
   cv::Mat maskFor(const cv::Size& size) const;
   // SIFT's keypoints and descriptors from one scale space (detectAndCompute), true when they are what
   // detect() then compute() give bit for bit: when at least one keypoint lies on the upsampled octave -1
   // (compute() on given keypoints starts its scale space at octave 0 otherwise) and the budget is not
   // exceeded (ties). Otherwise *keypoints holds detect()'s keypoints, for compute() to describe.
-  bool sameInOnePass(const cv::Mat& grey, const cv::Mat& mask, std::vector<cv::KeyPoint>* keypoints,
-                     cv::Mat* descriptors) const;
+  bool sameInOnePass(cv::Feature2D& detector, const cv::Mat& grey, const cv::Mat& mask,
+                     std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) const;
+  // The detector for frames of this size: detector_, or for SIFT with a scaled threshold one made for the
+  // size (kept while the frames keep that size). Like OpenCV's detectors, not for concurrent calls.
+  cv::Feature2D& detectorFor(const cv::Size& size) const;
 
   ExtractorParams params_;
   cv::Ptr<cv::Feature2D> detector_;
+  mutable cv::Size sized_for_;
+  mutable cv::Ptr<cv::Feature2D> sized_detector_;
   cv::Mat mask_;
 };
 

@@ -38,8 +38,11 @@ FeatureExtractorRos::FeatureExtractorRos(ros::NodeHandle nh, ros::NodeHandle pri
   updater_.setHardwareID("visual_map");
   updater_.add("feature_extractor", this, &FeatureExtractorRos::diagnose);
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.update(); });
-  ROS_INFO_NAMED(kLogger, "feature_extractor: %s, budget %d keypoints", params_.detector.c_str(),
-                 params_.extractor.max_keypoints);
+  ROS_INFO_NAMED(kLogger,
+                 "feature_extractor: %s, budget %d keypoints, SIFT threshold %g for %d-pixel frames (x sqrt(pixels / "
+                 "%d) at other sizes, 0 = not scaled)",
+                 params_.detector.c_str(), params_.extractor.max_keypoints, params_.extractor.sift_contrast_threshold,
+                 params_.extractor.sift_contrast_reference_pixels, params_.extractor.sift_contrast_reference_pixels);
 }
 
 FeatureExtractorRos::~FeatureExtractorRos()
@@ -70,6 +73,7 @@ void FeatureExtractorRos::onImage(const sensor_msgs::ImageConstPtr& msg)
   const auto t0 = std::chrono::steady_clock::now();
   FrameFeatureSet out;
   const ExtractStatus status = extractor_->extract(image->image, &out, bgr);
+  last_size_ = image->image.size();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (status != ExtractStatus::kOk)
   {
@@ -94,6 +98,8 @@ void FeatureExtractorRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   // The pipeline's common keys (collected by ardrone_tools' run_supervisor into run_summary.json).
   status.add("frames_dropped", dropped_);
   status.add("frames_late", 0);
+  if (params_.extractor.type == DetectorType::kSift && !last_size_.empty())
+    status.add("sift_contrast_threshold", extractor_->siftContrastThreshold(last_size_));
   status.add("mean_keypoints", frames_ ? static_cast<double>(keypoints_) / frames_ : 0.0);
   status.add("mean_ms", frames_ ? ms_sum_ / frames_ : 0.0);
   status.add("max_ms", ms_max_);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -100,6 +101,53 @@ TEST(FeatureExtractor, ContrastThresholdReducesKeypoints)
   EXPECT_LT(high.keypoints.size(), low.keypoints.size());
 }
 
+// The SIFT threshold is for 320x240 frames; a smaller frame of the same field of view is searched with a
+// threshold scaled by sqrt(pixels / reference), so it is not left with a third of the keypoints.
+TEST(FeatureExtractor, SiftThresholdScalesWithFrameSize)
+{
+  ExtractorParams p;
+  ASSERT_EQ(p.sift_contrast_reference_pixels, 320 * 240);
+  p.max_keypoints = 5000;  // counts not cut by the budget
+  const FeatureExtractor scaled(p);
+  EXPECT_EQ(scaled.siftContrastThreshold(cv::Size(320, 240)), p.sift_contrast_threshold);
+  EXPECT_NEAR(scaled.siftContrastThreshold(cv::Size(176, 144)), 0.04 * std::sqrt(176.0 * 144.0 / 76800.0), 1e-12);
+  EXPECT_NEAR(scaled.siftContrastThreshold(cv::Size(640, 480)), 0.08, 1e-12);
+  ExtractorParams off = p;
+  off.sift_contrast_reference_pixels = 0;
+  const FeatureExtractor unscaled(off);
+  EXPECT_EQ(unscaled.siftContrastThreshold(cv::Size(176, 144)), p.sift_contrast_threshold);
+
+  // 176x144: more keypoints than with the threshold as given.
+  FrameFeatureSet a, b;
+  const cv::Mat small = frame(176, 144);
+  scaled.extract(small, &a);
+  unscaled.extract(small, &b);
+  EXPECT_GE(static_cast<double>(a.keypoints.size()), 1.3 * static_cast<double>(b.keypoints.size()))
+      << a.keypoints.size() << " against " << b.keypoints.size();
+  const std::size_t small_scaled = a.keypoints.size();
+  // 320x240: the same features bit for bit, scaled or not.
+  const cv::Mat reference = frame(320, 240);
+  scaled.extract(reference, &a);
+  unscaled.extract(reference, &b);
+  ASSERT_EQ(a.keypoints.size(), b.keypoints.size());
+  ASSERT_FALSE(a.keypoints.empty());
+  EXPECT_EQ(cv::norm(a.descriptors, b.descriptors, cv::NORM_INF), 0.0);
+  // Frames of alternating sizes through one extractor: each size its own threshold.
+  scaled.extract(small, &a);
+  EXPECT_EQ(a.keypoints.size(), small_scaled);
+
+  off.sift_contrast_reference_pixels = -1;
+  try
+  {
+    off.validate();
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("sift_contrast_reference_pixels"), std::string::npos);
+  }
+}
+
 TEST(FeatureExtractor, MaskAndBorderRestrictKeypoints)
 {
   const cv::Mat img = frame(320, 240);
@@ -140,13 +188,14 @@ TEST(FeatureExtractor, SiftFeaturesAreThoseOfDetectThenCompute)
         ExtractorParams p;
         p.max_keypoints = budget;
         FrameFeatureSet out;
-        ASSERT_EQ(FeatureExtractor(p).extract(img, &out), ExtractStatus::kOk);
+        const FeatureExtractor extractor(p);
+        ASSERT_EQ(extractor.extract(img, &out), ExtractStatus::kOk);
         cv::Mat grey;
         if (img.channels() == 3)
           cv::cvtColor(img, grey, cv::COLOR_RGB2GRAY);
         else
           grey = img;
-        cv::Ptr<cv::SIFT> sift = cv::SIFT::create(budget, 3, p.sift_contrast_threshold);
+        cv::Ptr<cv::SIFT> sift = cv::SIFT::create(budget, 3, extractor.siftContrastThreshold(img.size()));
         std::vector<cv::KeyPoint> kps;
         sift->detect(grey, kps);
         cv::KeyPointsFilter::retainBest(kps, budget);

@@ -44,6 +44,7 @@ private:
   std::uint64_t keypoints_ = 0;
   double ms_sum_ = 0.0;
   double ms_max_ = 0.0;
+  cv::Size last_size_;  // of the last frame: the SIFT threshold it was searched with
 };
 
 }  // namespace visual_map
