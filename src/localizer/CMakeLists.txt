@@ -78,10 +78,29 @@ add_library(${PROJECT_NAME}_synthetic STATIC test/common/synthetic_floor.cpp)
 target_link_libraries(${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_synthetic PRIVATE ${LOCALIZER_WARNINGS})
 
-add_executable(bench_${PROJECT_NAME} bench/bench_localizer.cpp)
-target_include_directories(bench_${PROJECT_NAME} PRIVATE test/common)
-target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${ardrone_common_CORE_LIBRARIES})
-target_compile_options(bench_${PROJECT_NAME} PRIVATE ${LOCALIZER_WARNINGS})
+# The per-frame benchmark renders its frames with the simulator over its shipped worlds: built when
+# ardrone_sim (a test_depend) is in the workspace.
+if(CATKIN_ENABLE_TESTING)
+  find_package(ardrone_sim QUIET)
+endif()
+if(ardrone_sim_FOUND)
+  set(LOCALIZER_SIM_CORE ${ardrone_sim_LIBRARIES})
+  list(FILTER LOCALIZER_SIM_CORE INCLUDE REGEX "ardrone_sim_core")
+  add_executable(bench_${PROJECT_NAME} bench/bench_localizer.cpp)
+  target_include_directories(bench_${PROJECT_NAME} PRIVATE test/common)
+  target_include_directories(bench_${PROJECT_NAME} SYSTEM PRIVATE ${ardrone_sim_INCLUDE_DIRS})
+  target_link_libraries(bench_${PROJECT_NAME} ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core ${LOCALIZER_SIM_CORE}
+    ${ardrone_common_CORE_LIBRARIES})
+  target_compile_options(bench_${PROJECT_NAME} PRIVATE ${LOCALIZER_WARNINGS})
+  target_compile_definitions(bench_${PROJECT_NAME} PRIVATE
+    LOCALIZER_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/worlds")
+  if(TARGET ardrone_sim_core)
+    add_dependencies(bench_${PROJECT_NAME} ardrone_sim_core ardrone_sim_worlds)
+  endif()
+  install(TARGETS bench_${PROJECT_NAME} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(STATUS "${PROJECT_NAME}: ardrone_sim not in this build: bench_${PROJECT_NAME} skipped")
+endif()
 
 add_executable(bench_${PROJECT_NAME}_ransac bench/bench_localizer_ransac.cpp)
 target_link_libraries(bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_core ${ardrone_common_CORE_LIBRARIES})
@@ -92,7 +111,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_${PROJECT_NAME} bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_node
+install(TARGETS bench_${PROJECT_NAME}_ransac ${PROJECT_NAME}_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/

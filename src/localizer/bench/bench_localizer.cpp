@@ -1,23 +1,36 @@
-// Per-frame latency of the localizer core on rendered frames with real SIFT features, one thread
-// (cv::setNumThreads(1)): extraction (SIFT, for scale: the feature extractor's job, not the
-// core's), casting to the floor (eq. 5-6), window query, matching (eq. 11-12), translation RANSAC
+// Per-frame latency of the whole camera pipeline, one thread (cv::setNumThreads(1)), on frames the
+// simulator renders over its shipped worlds (gym and concrete): extraction (the shipped SIFT
+// extractor), the mapper's work (texture warp, feature-map update, sonar cone), and the localizer
+// core: casting to the floor (eq. 5-6), window query, matching (eq. 11-12), translation RANSAC
 // (eq. 13-17) and Kabsch / rigid refit, at 176x144, 320x240 and 640x360, in both modes; window
-// query + matching against map size; relocalization over a 20 m x 20 m map. Prints tables and
-// writes DIR/localizer.json.
+// query + matching against map size and relocalization over a 20 m x 20 m map (a drawn synthetic
+// floor: the shipped worlds are 18 m x 8 m). Checks issue 11's goals and prints them met / not met.
+// Prints tables and writes DIR/localizer.json.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <time.h>
 
 #include <opencv2/core.hpp>
 
 #include "ardrone_common/bench_report.h"
+#include "ardrone_sim/camera.h"
+#include "ardrone_sim/renderer.h"
+#include "ardrone_sim/world.h"
 #include "localizer/localizer.h"
 #include "synthetic_floor.h"
+#include "visual_map/elevation_map.h"
+#include "visual_map/feature_extractor.h"
+#include "visual_map/feature_map.h"
+#include "visual_map/texture_map.h"
 
 namespace
 {
@@ -52,10 +65,12 @@ struct Stat
 // name -> stat in ms
 using Stats = std::map<std::string, Stat>;
 
-ardrone_common::BenchReport bench_report("localizer",
-                                         "localizer core per frame on rendered frames with real SIFT (500 max), "
-                                         "one OpenCV thread: stage latencies (median, p99), fixes and error against "
-                                         "the rendering pose, map-size scaling, relocalization over 20 m x 20 m");
+ardrone_common::BenchReport bench_report(
+    "localizer",
+    "camera pipeline per frame on frames the simulator renders over its shipped worlds, one OpenCV thread: "
+    "shipped SIFT extractor, mapper (texture, feature map, sonar), localizer core stages (median, p99 wall ms; frame "
+    "totals also as thread CPU), fixes and error against the rendering pose; map-size scaling and relocalization "
+    "over a 20 m x 20 m drawn floor; issue 11's goals (goal.*: 1 met, 0 not met)");
 
 void jsonFigure(const std::string& key, double value)
 {
@@ -90,94 +105,243 @@ std::unique_ptr<Localizer> makeLocalizer(const LocalizerParams& p, int w, int h)
   return l;
 }
 
-// Frames at random poses over the mapped square, estimate off by a few cm and a degree.
-void perFrameLatency(const synthetic::Floor& floor, int w, int h, int frames)
+// CPU time of this thread, ms: the cost of the work itself on one core, whatever else the machine runs.
+double threadCpuMs()
 {
-  const double altitude = 1.0;
-  synthetic::Renderer renderer(floor, synthetic::intrinsics(w, h));
-  auto caster = makeLocalizer(LocalizerParams(), w, h);
-  FeatureMap map;
-  const double footprint_h = 2.0 * altitude * std::tan(32.0 * EIGEN_PI / 180.0) * h / w;
-  synthetic::buildMap(&map, renderer, *caster, Eigen::Vector2d(-2.0, -2.0), Eigen::Vector2d(2.0, 2.0),
-                      0.8 * footprint_h, altitude, synthetic::Detector::kSift);
-  const std::string res = std::to_string(w) + "x" + std::to_string(h);
-  std::printf("\n== %s: map of %zu cells over 4 m x 4 m (mapped from %.1f m)\n", res.c_str(), map.size(), altitude);
-  jsonFigure(res + ".map_cells", static_cast<double>(map.size()));
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
+// The shipped extractor's features (config/visual_map.yaml's defaults) as the localizer's frame.
+synthetic::Features toFeatures(const visual_map::FrameFeatureSet& f)
+{
+  synthetic::Features out;
+  for (const cv::KeyPoint& k : f.keypoints)
+  {
+    out.px.emplace_back(k.pt.x, k.pt.y);
+    out.response.push_back(k.response);
+  }
+  out.descriptors = f.descriptors;
+  out.format = f.binary() ? localizer::DescriptorFormat::kBinary : localizer::DescriptorFormat::kFloat32;
+  return out;
+}
+
+// The mapper's feature map (eq. 9-10) as the localizer's copy, as the node fills it from feature_cells.
+void copyMap(const visual_map::FeatureMap& from, FeatureMap* to)
+{
+  std::vector<Eigen::Vector2i> cells;
+  std::vector<Eigen::Vector2d> positions;
+  std::vector<float> responses;
+  cv::Mat descriptors;
+  for (const visual_map::FeatureCell& c : from.cells())
+  {
+    cells.push_back(c.cell);
+    positions.push_back(c.p_world_m);
+    responses.push_back(c.response);
+    descriptors.push_back(c.descriptor);
+  }
+  std::string why;
+  to->upsert(localizer::DescriptorFormat::kFloat32, from.params().cell_size_m, cells, positions, responses, descriptors,
+             &why);
+}
+
+Eigen::Isometry3d sonarAt(const Eigen::Isometry3d& T_world_camera)
+{
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  S.linear() = Eigen::AngleAxisd(EIGEN_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  S.translation() = T_world_camera.translation();
+  return S;
+}
+
+// The whole per-frame work at one resolution over a shipped world, on frames the simulator renders
+// (its floor renderer and camera effects: white balance and sensor noise), at random poses 0.8 m over
+// a 4 m x 4 m square of the 8-shape's floor: the shipped feature extractor (SIFT, config/visual_map.yaml's
+// defaults), the mapper's work (texture warp, feature-map update, one sonar cone), and the localizer core
+// in both modes on the same features against a map built from frames at known poses. Stage times are wall
+// time on one OpenCV thread (run under taskset -c N to pin it to one core); the frame totals are also
+// given as this thread's CPU time, which waiting for a core does not inflate.
+void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, const std::string& world_name, int w,
+                     int h, int frames)
+{
+  const double altitude = 0.8;
+  const visual_map::PinholeCamera camera = visual_map::PinholeCamera::fromHorizontalFov(w, h, 64.0 * EIGEN_PI / 180.0);
+  const Eigen::Isometry3d mount = visual_map::defaultBottomCameraMount();
+  ardrone_sim::FloorRenderer renderer(world, ardrone_sim::RenderParams());
+  ardrone_sim::CameraSimulator effects(ardrone_sim::CameraId::kBottom, camera, mount, 60.0, ardrone_sim::NoiseParams(),
+                                       11);
+  auto render = [&](const synthetic::DronePose& pose)
+  {
+    cv::Mat rgb;
+    renderer.render(camera, visual_map::cameraPoseInWorld(pose.roll_rad, pose.pitch_rad, pose.yaw_rad, pose.p_m, mount),
+                    &rgb);
+    effects.applyEffects(Eigen::Vector2d::Zero(), 1.0 / 60.0, &rgb);
+    return rgb;
+  };
+  const visual_map::FeatureExtractor sift{visual_map::ExtractorParams()};
+  visual_map::ExtractorParams orb_params;
+  orb_params.type = visual_map::DetectorType::kOrb;
+  const visual_map::FeatureExtractor orb(orb_params);
+  visual_map::DescriptorLayout layout;
+  layout.type = "SIFT";
+  layout.cv_type = CV_32F;
+  layout.length = 128;
+
+  // The map: frames at known poses on a grid over the square (the mapping round).
+  const Eigen::Vector2d centre(0.0, 0.0);
+  visual_map::FeatureMap mapped;
+  const double footprint_h = 2.0 * altitude * std::tan(32.0 * EIGEN_PI / 180.0) * h / w;
+  int k = 0;
+  for (double x = centre.x() - 2.0; x <= centre.x() + 2.0 + 1e-9; x += 0.7 * footprint_h)
+  {
+    for (double y = centre.y() - 2.0; y <= centre.y() + 2.0 + 1e-9; y += 0.7 * footprint_h, ++k)
+    {
+      synthetic::DronePose pose;
+      pose.p_m = Eigen::Vector3d(x, y, altitude);
+      pose.yaw_rad = 0.1 * ((k % 3) - 1);
+      visual_map::FrameFeatureSet f;
+      sift.extract(render(pose), &f);
+      mapped.update(
+          visual_map::castToFloor(camera, visual_map::cameraPoseInWorld(0.0, 0.0, pose.yaw_rad, pose.p_m, mount), f),
+          layout);
+    }
+  }
+  FeatureMap map;
+  copyMap(mapped, &map);
+  const std::string res = std::to_string(w) + "x" + std::to_string(h);
+  const std::string key = world_name + "." + res;
+  std::printf("\n== %s, %s: map of %zu cells over 4 m x 4 m (mapped from %.1f m), sift threshold %.4f\n",
+              world_name.c_str(), res.c_str(), map.size(), altitude, sift.siftContrastThreshold(cv::Size(w, h)));
+  jsonFigure(key + ".map_cells", static_cast<double>(map.size()));
+
+  std::vector<std::unique_ptr<Localizer>> localizers;
   for (Mode mode : {Mode::kPaper, Mode::kRefined})
   {
     LocalizerParams p;
     p.mode = mode;
-    auto loc = makeLocalizer(p, w, h);
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> where(-1.3, 1.3);
-    std::uniform_real_distribution<double> heading(-EIGEN_PI, EIGEN_PI);
-    std::normal_distribution<double> off(0.0, 0.05);
-    std::normal_distribution<double> off_yaw(0.0, 0.01);
+    localizers.push_back(makeLocalizer(p, w, h));
+  }
+  struct PerMode
+  {
     Stats stats;
     int fixes = 0;
     double sq_err = 0.0;
     double nees = 0.0;
     int within_3_sigma = 0;
-    double features = 0.0;
     double matches = 0.0;
-    for (int i = 0; i < frames; ++i)
+    double inliers = 0.0;
+  };
+  PerMode per_mode[2];
+  Stats shared;  // extraction and mapping: the same for both modes
+  // The mapper's maps this run inserts into (a mapping round while localizing).
+  visual_map::TextureMap texture;
+  visual_map::FeatureMap scratch;
+  visual_map::ElevationMap elevation;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> where(-1.4, 1.4);
+  std::uniform_real_distribution<double> heading(-EIGEN_PI, EIGEN_PI);
+  std::normal_distribution<double> off(0.0, 0.05);
+  std::normal_distribution<double> off_yaw(0.0, 0.01);
+  double keypoints = 0.0;
+  for (int i = 0; i < frames; ++i)
+  {
+    synthetic::DronePose t;
+    t.p_m = Eigen::Vector3d(centre.x() + where(rng), centre.y() + where(rng), altitude + 0.1 * off(rng));
+    t.yaw_rad = heading(rng);
+    t.roll_rad = off_yaw(rng);
+    t.pitch_rad = off_yaw(rng);
+    const cv::Mat image = render(t);
+    const Eigen::Isometry3d T_world_camera =
+        visual_map::cameraPoseInWorld(t.roll_rad, t.pitch_rad, t.yaw_rad, t.p_m, mount);
+
+    double c0 = threadCpuMs();
+    auto w0 = Clock::now();
+    visual_map::FrameFeatureSet f;
+    sift.extract(image, &f);
+    const double extract_ms = 1e3 * std::chrono::duration<double>(Clock::now() - w0).count();
+    const double extract_cpu_ms = threadCpuMs() - c0;
+    keypoints += static_cast<double>(f.keypoints.size());
+
+    c0 = threadCpuMs();
+    w0 = Clock::now();
+    texture.insert(image, camera, T_world_camera);
+    const auto w1 = Clock::now();
+    scratch.update(visual_map::castToFloor(camera, T_world_camera, f), layout);
+    const auto w2 = Clock::now();
+    elevation.insertRange(sonarAt(T_world_camera), T_world_camera.translation().z(), 0.52, 0.0, 6.0);
+    const auto w3 = Clock::now();
+    const double mapping_cpu_ms = threadCpuMs() - c0;
+    const double mapping_ms = 1e3 * std::chrono::duration<double>(w3 - w0).count();
+    shared["extraction (SIFT)"].add(extract_ms);
+    shared["mapping: texture warp"].add(1e3 * std::chrono::duration<double>(w1 - w0).count());
+    shared["mapping: feature map update"].add(1e3 * std::chrono::duration<double>(w2 - w1).count());
+    shared["mapping: elevation (one sonar cone)"].add(1e3 * std::chrono::duration<double>(w3 - w2).count());
+    shared["mapping total"].add(mapping_ms);
+
+    const auto o0 = Clock::now();
+    visual_map::FrameFeatureSet orb_features;
+    orb.extract(image, &orb_features);
+    shared["extraction (ORB, for comparison)"].add(1e3 * std::chrono::duration<double>(Clock::now() - o0).count());
+
+    synthetic::DronePose e = t;
+    e.p_m.x() += off(rng);
+    e.p_m.y() += off(rng);
+    e.yaw_rad += off_yaw(rng);
+    const localizer::Frame frame = synthetic::toFrame(toFeatures(f), 1.0 + i);
+    for (int m = 0; m < 2; ++m)
     {
-      synthetic::DronePose t;
-      t.p_m = Eigen::Vector3d(where(rng), where(rng), altitude + 0.1 * off(rng));
-      t.yaw_rad = heading(rng);
-      t.roll_rad = off_yaw(rng);
-      t.pitch_rad = off_yaw(rng);
-      const cv::Mat image = renderer.render(t);
-      const auto t0 = Clock::now();
-      const synthetic::Features f = synthetic::extract(image, synthetic::Detector::kSift, 500);
-      const double extract_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
-      const auto t_orb = Clock::now();
-      synthetic::extract(image, synthetic::Detector::kOrb, 500);
-      stats["extraction (ORB, for comparison)"].add(1e3 * std::chrono::duration<double>(Clock::now() - t_orb).count());
-      synthetic::DronePose e = t;
-      e.p_m.x() += off(rng);
-      e.p_m.y() += off(rng);
-      e.yaw_rad += off_yaw(rng);
+      PerMode& pm = per_mode[m];
+      c0 = threadCpuMs();
       const auto t1 = Clock::now();
-      const LocalizationOutcome r =
-          loc->process(synthetic::toFrame(f, 1.0 + i), synthetic::estimateFrom(e, 0.1, 0.02), map);
+      const LocalizationOutcome r = localizers[m]->process(frame, synthetic::estimateFrom(e, 0.1, 0.02), map);
       const double core_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t1).count();
-      stats["extraction (SIFT)"].add(extract_ms);
-      stats["casting"].add(1e3 * r.times.cast_s);
-      stats["window query"].add(1e3 * r.times.window_s);
-      stats["matching"].add(1e3 * r.times.match_s);
-      stats["ransac"].add(1e3 * r.times.ransac_s);
-      stats["kabsch / refit"].add(1e3 * r.times.kabsch_s);
-      stats["matching + ransac"].add(1e3 * (r.times.match_s + r.times.ransac_s));
-      stats["core total"].add(core_ms);
-      stats["frame total (with extraction)"].add(core_ms + extract_ms);
-      features += static_cast<double>(r.cast_features);
-      matches += static_cast<double>(r.matches);
+      const double core_cpu_ms = threadCpuMs() - c0;
+      pm.stats["casting"].add(1e3 * r.times.cast_s);
+      pm.stats["window query"].add(1e3 * r.times.window_s);
+      pm.stats["matching"].add(1e3 * r.times.match_s);
+      pm.stats["ransac"].add(1e3 * r.times.ransac_s);
+      pm.stats["kabsch / refit"].add(1e3 * r.times.kabsch_s);
+      pm.stats["matching + ransac"].add(1e3 * (r.times.match_s + r.times.ransac_s));
+      pm.stats["core total"].add(core_ms);
+      pm.stats["frame total (extraction + mapping + core)"].add(extract_ms + mapping_ms + core_ms);
+      pm.stats["frame total, thread CPU"].add(extract_cpu_ms + mapping_cpu_ms + core_cpu_ms);
+      pm.stats["frame total without mapping"].add(extract_ms + core_ms);
+      pm.matches += static_cast<double>(r.matches);
+      pm.inliers += static_cast<double>(r.inliers);
       if (r.fix())
       {
-        ++fixes;
+        ++pm.fixes;
         const Eigen::Vector2d err(r.corrected.x_m - t.p_m.x(), r.corrected.y_m - t.p_m.y());
-        sq_err += err.squaredNorm();
+        pm.sq_err += err.squaredNorm();
         // Consistency of the published covariance: err' C^-1 err (2 degrees of freedom).
         const double q = err.dot(r.covariance.topLeftCorner<2, 2>().inverse() * err);
-        nees += q;
-        within_3_sigma += q < 11.83 ? 1 : 0;  // chi-square(2) 99.73 %
+        pm.nees += q;
+        pm.within_3_sigma += q < 11.83 ? 1 : 0;  // chi-square(2) 99.73 %
       }
     }
-    const std::string prefix = res + "." + localizer::toString(mode);
-    report(prefix, stats,
-           {"extraction (SIFT)", "extraction (ORB, for comparison)", "casting", "window query", "matching", "ransac",
-            "kabsch / refit", "matching + ransac", "core total", "frame total (with extraction)"});
-    const double rms_mm = fixes > 0 ? 1e3 * std::sqrt(sq_err / fixes) : 0.0;
-    std::printf("  features %.0f, matches %.0f per frame; fixes %d / %d, horizontal RMS error %.2f mm\n",
-                features / frames, matches / frames, fixes, frames, rms_mm);
-    const double mean_nees = fixes > 0 ? nees / fixes : 0.0;
+  }
+  report(key, shared,
+         {"extraction (SIFT)", "extraction (ORB, for comparison)", "mapping: texture warp",
+          "mapping: feature map update", "mapping: elevation (one sonar cone)", "mapping total"});
+  std::printf("  SIFT keypoints per frame %.0f (budget %d)\n", keypoints / frames, sift.params().max_keypoints);
+  jsonFigure(key + ".sift_keypoints_mean", keypoints / frames);
+  for (int m = 0; m < 2; ++m)
+  {
+    const PerMode& pm = per_mode[m];
+    const std::string prefix = key + "." + localizer::toString(m == 0 ? Mode::kPaper : Mode::kRefined);
+    report(prefix, pm.stats,
+           {"casting", "window query", "matching", "ransac", "kabsch / refit", "matching + ransac", "core total",
+            "frame total (extraction + mapping + core)", "frame total, thread CPU", "frame total without mapping"});
+    const double rms_mm = pm.fixes > 0 ? 1e3 * std::sqrt(pm.sq_err / pm.fixes) : 0.0;
+    std::printf("  matches %.0f, inliers %.0f per frame; fixes %d / %d, horizontal RMS error %.2f mm\n",
+                pm.matches / frames, pm.inliers / frames, pm.fixes, frames, rms_mm);
+    const double mean_nees = pm.fixes > 0 ? pm.nees / pm.fixes : 0.0;
     std::printf("  covariance: mean NEES %.2f (2 = consistent, below = conservative), %d / %d within 3 sigma\n",
-                mean_nees, within_3_sigma, fixes);
+                mean_nees, pm.within_3_sigma, pm.fixes);
     jsonFigure(prefix + ".mean_nees_xy", mean_nees);
-    jsonFigure(prefix + ".within_3_sigma_fraction", fixes > 0 ? static_cast<double>(within_3_sigma) / fixes : 0.0);
-    jsonFigure(prefix + ".fix_fraction", static_cast<double>(fixes) / frames);
+    jsonFigure(prefix + ".within_3_sigma_fraction",
+               pm.fixes > 0 ? static_cast<double>(pm.within_3_sigma) / pm.fixes : 0.0);
+    jsonFigure(prefix + ".fix_fraction", static_cast<double>(pm.fixes) / frames);
     jsonFigure(prefix + ".rms_error_mm", rms_mm);
   }
 }
@@ -289,12 +453,55 @@ void relocalization(const synthetic::Floor& floor, const FeatureMap& map, int fr
     jsonFigure(prefix + ".correct_fraction", static_cast<double>(correct) / frames);
   }
 }
+
+// Issue 11's goals on one core, from the figures already reported: 1 met, 0 not.
+void goals()
+{
+  struct Goal
+  {
+    std::string name;
+    std::string figure;
+    double limit_ms;
+  };
+  std::vector<Goal> list;
+  for (const char* world : {"gym", "concrete"})
+  {
+    for (const char* res : {"176x144", "320x240", "640x360"})
+    {
+      const std::string k = std::string(world) + "." + res + ".refined.";
+      list.push_back({std::string("matching + ransac < 2 ms median, ") + world + " " + res,
+                      k + "matching + ransac.median_ms", 2.0});
+    }
+    list.push_back({std::string("frame < 16.7 ms median (extraction + mapping), ") + world + " 176x144",
+                    std::string(world) + ".176x144.refined.frame total (extraction + mapping + core).median_ms", 16.7});
+    list.push_back({std::string("frame < 33 ms median (extraction + mapping), ") + world + " 320x240",
+                    std::string(world) + ".320x240.refined.frame total (extraction + mapping + core).median_ms", 33.0});
+  }
+  list.push_back({"relocalization over 20 m x 20 m < 50 ms median", "relocalization.refined.search_median_ms", 50.0});
+  std::printf("\n== goals (issue 11, one core)\n");
+  for (const Goal& g : list)
+  {
+    double v = 0.0;
+    try
+    {
+      v = bench_report.value(g.figure);
+    }
+    catch (const std::out_of_range&)
+    {
+      continue;
+    }
+    const bool met = v < g.limit_ms;
+    std::printf("  %-62s %8.2f ms  %s\n", g.name.c_str(), v, met ? "met" : "NOT MET");
+    bench_report.add("goal." + g.figure, met ? 1.0 : 0.0, "1 met, 0 not met");
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  ardrone_common::BenchArgs args("localizer core latency per stage, resolution and mode; relocalization");
-  args.option("frames", "100", "frames per resolution and mode");
+  ardrone_common::BenchArgs args("camera pipeline latency per stage, resolution, mode and world; relocalization");
+  args.option("frames", "100", "frames per resolution and world");
+  args.option("worlds", LOCALIZER_WORLDS_DIR, "directory of the shipped world YAMLs (gym.yaml, concrete.yaml)");
   if (!args.parse(argc, argv))
   {
     return 2;
@@ -302,11 +509,22 @@ int main(int argc, char** argv)
   const int frames = std::max(1, static_cast<int>(args.getDouble("frames")));
   cv::setNumThreads(1);
 
-  const synthetic::Floor small =
-      synthetic::Floor::generate(Eigen::Vector2d(-3.0, -3.0), Eigen::Vector2d(3.0, 3.0), 0.0025, 3);
-  perFrameLatency(small, 176, 144, frames);
-  perFrameLatency(small, 320, 240, frames);
-  perFrameLatency(small, 640, 360, frames);
+  for (const char* name : {"gym", "concrete"})
+  {
+    std::shared_ptr<const ardrone_sim::World> world;
+    try
+    {
+      world = std::make_shared<ardrone_sim::World>(ardrone_sim::loadWorld(args.get("worlds") + "/" + name + ".yaml"));
+    }
+    catch (const std::exception& e)
+    {
+      std::fprintf(stderr, "bench_localizer: world %s: %s\n", name, e.what());
+      return 1;
+    }
+    perFrameLatency(world, name, 176, 144, frames);
+    perFrameLatency(world, name, 320, 240, frames);
+    perFrameLatency(world, name, 640, 360, frames);
+  }
 
   const synthetic::Floor large =
       synthetic::Floor::generate(Eigen::Vector2d(-10.5, -10.5), Eigen::Vector2d(10.5, 10.5), 0.006, 11);
@@ -319,6 +537,7 @@ int main(int argc, char** argv)
   }
   againstMapSize(large, large_map);
   relocalization(large, large_map, std::max(10, frames / 2));
+  goals();
 
   bench_report.note("threads", "cv::setNumThreads(1)");
   bench_report.note("frames", std::to_string(frames));
