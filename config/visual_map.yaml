@@ -6,11 +6,11 @@ extractor:
   detector: SIFT                 # SIFT (128 floats, L2), ORB (32 bytes) or AKAZE (61 bytes, Hamming); SURF is not available. Default SIFT.
   max_keypoints: 300             # keypoint budget per frame, the strongest kept (>= 1). Default 300.
   sift_contrast_threshold: 0.04  # SIFT contrastThreshold (> 0; higher = fewer, stronger keypoints). Default 0.04.
-  sift_contrast_reference_pixels: 76800  # pixels (>= 0), frame size (w x h) the threshold is for: 320x240. A frame of
-                                 # P pixels uses sift_contrast_threshold x sqrt(P / 76800), so the same field of view
-                                 # at another resolution gives about as many keypoints per frame (176x144: 0.023;
-                                 # unscaled, 176x144 frames had a third of 320x240's keypoints). 0 = the threshold as
-                                 # given at every size. Default 76800.
+  sift_contrast_reference_pixels: 76800  # pixels (>= 0), frame size (w x h) the threshold is for: 320x240. A smaller
+                                 # frame of P pixels uses sift_contrast_threshold x sqrt(P / 76800), so the same field
+                                 # of view at a lower resolution gives about as many keypoints per frame (176x144:
+                                 # 0.023; unscaled, 176x144 frames had a third of 320x240's keypoints); larger frames
+                                 # use the threshold as given. 0 = the threshold as given at every size. Default 76800.
   orb_fast_threshold: 20         # ORB FAST threshold, grey levels (1..255). Default 20.
   akaze_threshold: 0.001         # AKAZE detector response threshold (> 0). Default 0.001.
   mask_border_px: 0              # px; keypoints this close to the image border are ignored (>= 0). Default 0.

@@ -273,6 +273,8 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     const double mapping_cpu_ms = threadCpuMs() - c0;
     const double mapping_ms = 1e3 * std::chrono::duration<double>(w3 - w0).count();
     shared["extraction (SIFT)"].add(extract_ms);
+    shared["extraction (SIFT), thread CPU"].add(extract_cpu_ms);
+    shared["mapping total, thread CPU"].add(mapping_cpu_ms);
     shared["mapping: texture warp"].add(1e3 * std::chrono::duration<double>(w1 - w0).count());
     shared["mapping: feature map update"].add(1e3 * std::chrono::duration<double>(w2 - w1).count());
     shared["mapping: elevation (one sonar cone)"].add(1e3 * std::chrono::duration<double>(w3 - w2).count());
@@ -303,6 +305,7 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
       pm.stats["kabsch / refit"].add(1e3 * r.times.kabsch_s);
       pm.stats["matching + ransac"].add(1e3 * (r.times.match_s + r.times.ransac_s));
       pm.stats["core total"].add(core_ms);
+      pm.stats["core total, thread CPU"].add(core_cpu_ms);
       pm.stats["frame total (extraction + mapping + core)"].add(extract_ms + mapping_ms + core_ms);
       pm.stats["frame total, thread CPU"].add(extract_cpu_ms + mapping_cpu_ms + core_cpu_ms);
       pm.stats["frame total without mapping"].add(extract_ms + core_ms);
@@ -321,8 +324,9 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     }
   }
   report(key, shared,
-         {"extraction (SIFT)", "extraction (ORB, for comparison)", "mapping: texture warp",
-          "mapping: feature map update", "mapping: elevation (one sonar cone)", "mapping total"});
+         {"extraction (SIFT)", "extraction (SIFT), thread CPU", "extraction (ORB, for comparison)",
+          "mapping: texture warp", "mapping: feature map update", "mapping: elevation (one sonar cone)",
+          "mapping total", "mapping total, thread CPU"});
   std::printf("  SIFT keypoints per frame %.0f (budget %d)\n", keypoints / frames, sift.params().max_keypoints);
   jsonFigure(key + ".sift_keypoints_mean", keypoints / frames);
   for (int m = 0; m < 2; ++m)
@@ -331,7 +335,8 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     const std::string prefix = key + "." + localizer::toString(m == 0 ? Mode::kPaper : Mode::kRefined);
     report(prefix, pm.stats,
            {"casting", "window query", "matching", "ransac", "kabsch / refit", "matching + ransac", "core total",
-            "frame total (extraction + mapping + core)", "frame total, thread CPU", "frame total without mapping"});
+            "core total, thread CPU", "frame total (extraction + mapping + core)", "frame total, thread CPU",
+            "frame total without mapping"});
     const double rms_mm = pm.fixes > 0 ? 1e3 * std::sqrt(pm.sq_err / pm.fixes) : 0.0;
     std::printf("  matches %.0f, inliers %.0f per frame; fixes %d / %d, horizontal RMS error %.2f mm\n",
                 pm.matches / frames, pm.inliers / frames, pm.fixes, frames, rms_mm);
@@ -472,10 +477,14 @@ void goals()
       list.push_back({std::string("matching + ransac < 2 ms median, ") + world + " " + res,
                       k + "matching + ransac.median_ms", 2.0});
     }
-    list.push_back({std::string("frame < 16.7 ms median (extraction + mapping), ") + world + " 176x144",
-                    std::string(world) + ".176x144.refined.frame total (extraction + mapping + core).median_ms", 16.7});
-    list.push_back({std::string("frame < 33 ms median (extraction + mapping), ") + world + " 320x240",
-                    std::string(world) + ".320x240.refined.frame total (extraction + mapping + core).median_ms", 33.0});
+    for (const char* clock : {"frame total (extraction + mapping + core)", "frame total, thread CPU"})
+    {
+      const bool cpu = std::string(clock).find("CPU") != std::string::npos;
+      list.push_back({std::string("frame < 16.7 ms median, ") + (cpu ? "CPU, " : "wall, ") + world + " 176x144",
+                      std::string(world) + ".176x144.refined." + clock + ".median_ms", 16.7});
+      list.push_back({std::string("frame < 33 ms median, ") + (cpu ? "CPU, " : "wall, ") + world + " 320x240",
+                      std::string(world) + ".320x240.refined." + clock + ".median_ms", 33.0});
+    }
   }
   list.push_back({"relocalization over 20 m x 20 m < 50 ms median", "relocalization.refined.search_median_ms", 50.0});
   std::printf("\n== goals (issue 11, one core)\n");

@@ -106,7 +106,9 @@ double FeatureExtractor::siftContrastThreshold(const cv::Size& size) const
   const double pixels = static_cast<double>(size.width) * size.height;
   if (params_.sift_contrast_reference_pixels == 0 || !(pixels > 0.0))
     return params_.sift_contrast_threshold;
-  return params_.sift_contrast_threshold * std::sqrt(pixels / params_.sift_contrast_reference_pixels);
+  // Never above the threshold as given: larger frames are already cut to the budget (raising it with sqrt(P)
+  // left a 640x360 frame of the concrete floor with 7 keypoints).
+  return params_.sift_contrast_threshold * std::min(1.0, std::sqrt(pixels / params_.sift_contrast_reference_pixels));
 }
 
 cv::Feature2D& FeatureExtractor::detectorFor(const cv::Size& size) const

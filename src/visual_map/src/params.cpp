@@ -18,7 +18,7 @@ void declareParams(ardrone_common::ParamSchema& s, ExtractorNodeParams& p)
   s.add("extractor/sift_contrast_reference_pixels", p.extractor.sift_contrast_reference_pixels)
       .min(0)
       .unit("pixels")
-      .doc("frame size the SIFT threshold is for; other sizes scale it by sqrt(pixels / this); 0 = off");
+      .doc("frame size the SIFT threshold is for; smaller frames scale it by sqrt(pixels / this); 0 = off");
   s.add("extractor/orb_fast_threshold", p.extractor.orb_fast_threshold)
       .range(1, 255)
       .unit("grey levels")

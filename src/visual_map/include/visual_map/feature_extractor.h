@@ -29,10 +29,11 @@ struct ExtractorParams
   DetectorType type = DetectorType::kSift;
   int max_keypoints = 300;                // keypoint budget per frame (the strongest are kept); > 0
   double sift_contrast_threshold = 0.04;  // SIFT contrastThreshold (OpenCV default 0.04); > 0
-  // Frame size (width x height, pixels) sift_contrast_threshold is meant for; a frame of P pixels is
+  // Frame size (width x height, pixels) sift_contrast_threshold is meant for; a smaller frame of P pixels is
   // searched with sift_contrast_threshold x sqrt(P / sift_contrast_reference_pixels), so that a camera with
   // the same field of view but fewer pixels finds about as many keypoints per frame (per m^2 of floor)
-  // instead of a third of them (176x144 against 320x240). 0 = the threshold as given at every size; >= 0.
+  // instead of a third of them (176x144 against 320x240). Larger frames use the threshold as given (never
+  // raised). 0 = the threshold as given at every size; >= 0.
   int sift_contrast_reference_pixels = 320 * 240;
   int orb_fast_threshold = 20;     // ORB FAST threshold, grey levels; 1..255
   double akaze_threshold = 0.001;  // AKAZE detector response threshold; > 0

@@ -111,7 +111,7 @@ TEST(FeatureExtractor, SiftThresholdScalesWithFrameSize)
   const FeatureExtractor scaled(p);
   EXPECT_EQ(scaled.siftContrastThreshold(cv::Size(320, 240)), p.sift_contrast_threshold);
   EXPECT_NEAR(scaled.siftContrastThreshold(cv::Size(176, 144)), 0.04 * std::sqrt(176.0 * 144.0 / 76800.0), 1e-12);
-  EXPECT_NEAR(scaled.siftContrastThreshold(cv::Size(640, 480)), 0.08, 1e-12);
+  EXPECT_EQ(scaled.siftContrastThreshold(cv::Size(640, 360)), p.sift_contrast_threshold);  // never raised
   ExtractorParams off = p;
   off.sift_contrast_reference_pixels = 0;
   const FeatureExtractor unscaled(off);
