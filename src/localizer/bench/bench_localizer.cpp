@@ -179,6 +179,9 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     return rgb;
   };
   const visual_map::FeatureExtractor sift{visual_map::ExtractorParams()};
+  visual_map::ExtractorParams unscaled_params;
+  unscaled_params.sift_contrast_reference_pixels = 0;
+  const visual_map::FeatureExtractor unscaled(unscaled_params);
   visual_map::ExtractorParams orb_params;
   orb_params.type = visual_map::DetectorType::kOrb;
   const visual_map::FeatureExtractor orb(orb_params);
@@ -243,6 +246,7 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
   std::normal_distribution<double> off(0.0, 0.05);
   std::normal_distribution<double> off_yaw(0.0, 0.01);
   double keypoints = 0.0;
+  double unscaled_keypoints = 0.0;
   for (int i = 0; i < frames; ++i)
   {
     synthetic::DronePose t;
@@ -279,6 +283,16 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     shared["mapping: feature map update"].add(1e3 * std::chrono::duration<double>(w2 - w1).count());
     shared["mapping: elevation (one sonar cone)"].add(1e3 * std::chrono::duration<double>(w3 - w2).count());
     shared["mapping total"].add(mapping_ms);
+
+    if (sift.siftContrastThreshold(cv::Size(w, h)) != sift.params().sift_contrast_threshold)
+    {
+      // What the threshold's scaling with the frame size costs: the same frame at the threshold as given.
+      visual_map::FrameFeatureSet u;
+      const double u0 = threadCpuMs();
+      unscaled.extract(image, &u);
+      shared["extraction (SIFT, threshold not scaled), thread CPU"].add(threadCpuMs() - u0);
+      unscaled_keypoints += static_cast<double>(u.keypoints.size());
+    }
 
     const auto o0 = Clock::now();
     visual_map::FrameFeatureSet orb_features;
@@ -324,11 +338,17 @@ void perFrameLatency(const std::shared_ptr<const ardrone_sim::World>& world, con
     }
   }
   report(key, shared,
-         {"extraction (SIFT)", "extraction (SIFT), thread CPU", "extraction (ORB, for comparison)",
-          "mapping: texture warp", "mapping: feature map update", "mapping: elevation (one sonar cone)",
-          "mapping total", "mapping total, thread CPU"});
+         {"extraction (SIFT)", "extraction (SIFT), thread CPU", "extraction (SIFT, threshold not scaled), thread CPU",
+          "extraction (ORB, for comparison)", "mapping: texture warp", "mapping: feature map update",
+          "mapping: elevation (one sonar cone)", "mapping total", "mapping total, thread CPU"});
   std::printf("  SIFT keypoints per frame %.0f (budget %d)\n", keypoints / frames, sift.params().max_keypoints);
   jsonFigure(key + ".sift_keypoints_mean", keypoints / frames);
+  if (unscaled_keypoints > 0.0)
+  {
+    std::printf("  threshold not scaled (%.3f): %.0f keypoints per frame\n", sift.params().sift_contrast_threshold,
+                unscaled_keypoints / frames);
+    jsonFigure(key + ".sift_keypoints_mean_threshold_not_scaled", unscaled_keypoints / frames);
+  }
   for (int m = 0; m < 2; ++m)
   {
     const PerMode& pm = per_mode[m];
