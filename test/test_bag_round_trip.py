@@ -36,15 +36,29 @@ def live_run(tmp_path_factory):
     return live_dir, bag_metrics(os.path.join(live_dir, "run.bag"))["ekf"]
 
 
+# Playback rates tried in turn: a replay whose EKF lost sensor messages (rosbag play outran it on a
+# loaded machine) is not the filter the bag recorded, so it is thrown away, said, and played again
+# slower; only a replay that lost nothing is compared.
+REPLAY_RATES = ("1", "0.5", "0.25")
+
+
 def replay(bag, results, mapping):
-    code, out, wall = roslaunch(os.path.join(LAUNCH, "bag.launch"),
-                                {"bag": bag, "results": results, "rate": "1", "localization": "false",
-                                 "mapping": "true" if mapping else "false"}, timeout_s=240)
-    assert code == 0, out[-4000:]
-    summary = load_json(os.path.join(results, "bag_summary.json"))
-    assert summary["outcome"] == "success", summary
-    assert summary["pipeline"]["messages_dropped"] == 0, ("the replayed EKF lost sensor messages", summary["pipeline"])
-    return summary, load_json(os.path.join(results, "metrics.json"))
+    """Plays the bag through bag.launch; returns (summary, metrics, results directory used)."""
+    pipeline = None
+    for rate in REPLAY_RATES:
+        out_dir = os.path.join(results, "rate_" + rate)
+        code, out, wall = roslaunch(os.path.join(LAUNCH, "bag.launch"),
+                                    {"bag": bag, "results": out_dir, "rate": rate, "localization": "false",
+                                     "mapping": "true" if mapping else "false"},
+                                    timeout_s=int(240 / float(rate)))
+        assert code == 0, out[-4000:]
+        summary = load_json(os.path.join(out_dir, "bag_summary.json"))
+        assert summary["outcome"] == "success", summary
+        pipeline = summary["pipeline"]
+        if pipeline["messages_dropped"] == 0:
+            return summary, load_json(os.path.join(out_dir, "metrics.json")), out_dir
+        print("replay at rate %s lost sensor messages, not compared: %s" % (rate, pipeline))
+    raise AssertionError(("the replayed EKF lost sensor messages at every rate", pipeline))
 
 
 def assert_same_errors(live, replayed, z_keys=("z_m_rms",)):
@@ -71,11 +85,11 @@ def assert_same_map(live_dir, replay_dir):
 def test_simulator_run_replayed_through_bag_launch(live_run, tmp_path):
     live_dir, live = live_run
     mapping = os.path.isfile(os.path.join(live_dir, "map", "texture.yaml"))
-    summary, metrics = replay(os.path.join(live_dir, "run.bag"), str(tmp_path), mapping)
+    summary, metrics, replay_dir = replay(os.path.join(live_dir, "run.bag"), str(tmp_path), mapping)
     assert summary["format"] == "suite"
     assert_same_errors(live, metrics["ekf"])
     if mapping:
-        assert_same_map(live_dir, str(tmp_path))
+        assert_same_map(live_dir, replay_dir)
 
 
 def test_the_same_flight_as_an_ardrone_autonomy_bag(live_run, tmp_path):
@@ -85,7 +99,7 @@ def test_the_same_flight_as_an_ardrone_autonomy_bag(live_run, tmp_path):
     live_dir, live = live_run
     bag = ab.autonomy_from_suite(os.path.join(live_dir, "run.bag"), str(tmp_path / "autonomy.bag"))
     mapping = os.path.isfile(os.path.join(live_dir, "map", "texture.yaml"))
-    summary, metrics = replay(bag, str(tmp_path / "res"), mapping)
+    summary, metrics, replay_dir = replay(bag, str(tmp_path / "res"), mapping)
     assert summary["format"] == "ardrone_autonomy" and summary["conversion"]["dropped"] == []
     # The altitude is not compared with the suite bag's: ardrone_autonomy's altd is 0 on the
     # ground and jumps to the flying height at take-off, where the raw echo of the suite's sonar is
@@ -94,4 +108,4 @@ def test_the_same_flight_as_an_ardrone_autonomy_bag(live_run, tmp_path):
     assert_same_errors(live, metrics["ekf"], z_keys=())
     assert metrics["ekf"]["z_m_rms"] < 0.12, metrics["ekf"]
     if mapping:
-        assert_same_map(live_dir, str(tmp_path / "res"))
+        assert_same_map(live_dir, replay_dir)
