@@ -1,13 +1,14 @@
 #!/usr/bin/python3
-"""The issue's Show, on loopback: ardrone_emulator_node (a fake AR.Drone 2.0 on the simulator) and
-the real ardrone_driver_node. The driver connects and configures the drone; /ardrone/navdata comes
-at >= 190 Hz; bottom images arrive decoded (640x360, textured) with the emulated calibration; take
-off (navdata flying, ground truth at the take-off altitude); a short cmd_vel sequence (forward tilt
--> ground truth +x, /ardrone/velocity agreeing in sign and roughly in magnitude; left -> +y); an
-emulated Wi-Fi outage mid-flight (the emulator stops hearing and answering: its ~set_link service)
--> the driver's diagnostics report the link lost (ERROR) within 1 s; the link back -> navdata flows
-again and the drone hovers (the PCMD on the wire is the hover command, no stale motion, and the
-drone is still in the air); landing (ground truth back on the floor).
+"""The issue's Show, on loopback: ardrone_emulator_node (a fake AR.Drone 2.0 on the simulator) and the
+real ardrone_driver_node. The driver connects and configures the drone; /ardrone/navdata comes at >=
+190 Hz of the drone's clock, every packet published; bottom images arrive decoded (640x360,
+textured) with the emulated calibration; take off (navdata flying, ground truth at the take-off
+altitude); a short cmd_vel sequence (forward tilt -> ground truth +x, /ardrone/velocity agreeing in
+sign and roughly in magnitude; left -> +y); an emulated Wi-Fi outage mid-flight (the emulator stops
+hearing and answering: its ~set_link service) -> the driver's diagnostics report the link lost
+(ERROR) within 1 s; the link back -> navdata flows again and the drone hovers (the PCMD on the wire
+is the hover command, no stale motion, and the drone is still in the air); landing (ground truth
+back on the floor).
 """
 import math
 import os
@@ -184,12 +185,21 @@ class EmulatorFlight(unittest.TestCase):
         self.assertEqual(self.diag.value("ardrone_emulator: ardrone_emulator", "config rejected"), "0",
                          self.diag.value("ardrone_emulator: ardrone_emulator", "last config rejection"))
 
-        # Navdata rate over 3 s, counted by the driver's arrival stamps.
+        # Navdata rate over 3 s: the drone's sequence numbers and its own clock (drone_time) say how many
+        # packets it sent and at what rate; the driver must publish all but a few of them. (Counted against
+        # the wall clock, the rate fell short when a loaded machine slowed the emulator's loop down.)
         t0 = rospy.get_time() + 0.2
         rospy.sleep(3.5)
-        rate = len(self.navdata.stamped_between(t0, t0 + 3.0)) / 3.0
-        rospy.loginfo("navdata rate %.1f Hz", rate)
-        self.assertGreaterEqual(rate, 190.0, "/ardrone/navdata at %.1f Hz" % rate)
+        window = self.navdata.stamped_between(t0, t0 + 3.0)
+        self.assertGreater(len(window), 1, "no /ardrone/navdata in 3 s")
+        sent = window[-1].sequence - window[0].sequence + 1
+        drone_s = window[-1].drone_time - window[0].drone_time
+        self.assertGreater(drone_s, 0.5, "drone clock %.3f s over 3 s of navdata" % drone_s)
+        rate = (sent - 1) / drone_s
+        rospy.loginfo("navdata rate %.1f Hz of the drone's clock; %d of %d published (%.1f s of drone time)",
+                      rate, len(window), sent, drone_s)
+        self.assertGreaterEqual(rate, 190.0, "/ardrone/navdata at %.1f Hz of the drone's clock" % rate)
+        self.assertGreaterEqual(len(window), 0.95 * sent, "published %d of the %d navdata sent" % (len(window), sent))
 
         # Take-off: navdata flying, ground truth at the take-off altitude, hovering.
         z_ground = self.pose()[2]

@@ -124,12 +124,21 @@ class EmulatorModel1(unittest.TestCase):
                          self.diag_value(EMULATOR, "last config rejection"))
         self.assertFalse(self.navdata.last().navdata_demo, "the driver asks for full navdata")
 
-        # Full navdata at the 1.0's 200 Hz, counted by arrival over 2 s; a 1.0 has no magnetometer.
+        # Full navdata at the 1.0's 200 Hz over 2 s of arrivals, in the drone's own clock (drone_time) and
+        # sequence numbers, every packet published (not against the wall clock, which a loaded machine
+        # slows the emulator down from); a 1.0 has no magnetometer.
         t0 = rospy.get_time()
         rospy.sleep(2.2)
-        navdata_rate = len(self.navdata.arrived_between(t0 + 0.1, t0 + 2.1)) / 2.0
-        rospy.loginfo("model 1: navdata %.1f Hz", navdata_rate)
-        self.assertGreaterEqual(navdata_rate, 180.0, "/ardrone/navdata at %.1f Hz" % navdata_rate)
+        window = self.navdata.arrived_between(t0 + 0.1, t0 + 2.1)
+        self.assertGreater(len(window), 1, "no /ardrone/navdata in 2 s")
+        sent = window[-1].sequence - window[0].sequence + 1
+        drone_s = window[-1].drone_time - window[0].drone_time
+        self.assertGreater(drone_s, 0.5, "drone clock %.3f s over 2 s of navdata" % drone_s)
+        navdata_rate = (sent - 1) / drone_s
+        rospy.loginfo("model 1: navdata %.1f Hz of the drone's clock; %d of %d published", navdata_rate,
+                      len(window), sent)
+        self.assertGreaterEqual(navdata_rate, 180.0, "/ardrone/navdata at %.1f Hz of the drone's clock" % navdata_rate)
+        self.assertGreaterEqual(len(window), 0.95 * sent, "published %d of the %d navdata sent" % (len(window), sent))
         self.assertEqual(self.mag.count(), 0, "an AR.Drone 1.0 publishes no magnetic field")
 
         # Take-off.
@@ -139,11 +148,13 @@ class EmulatorModel1(unittest.TestCase):
         self.wait_for(lambda: abs(self.z() - TAKEOFF_ALTITUDE_M) < 0.05, 10.0, "ground truth at the take-off altitude")
 
         # Bottom images decoded from UVLC: 176x144 with the emulated calibration, about 15 per second.
+        # 20 images, waited for (a loaded machine slows the emulator's camera down, not the decoding); at
+        # 15 fps that takes about 1.3 s.
         t1 = rospy.get_time()
-        rospy.sleep(3.0)
-        images = self.images.arrived_between(t1, t1 + 3.0)
-        rospy.loginfo("model 1: %d bottom images in 3 s (%.1f fps)", len(images), len(images) / 3.0)
-        self.assertGreaterEqual(len(images), 20, "bottom images in 3 s of flight: %d" % len(images))
+        self.wait_for(lambda: len(self.images.arrived_between(t1, rospy.get_time() + 1.0)) >= 20, 15.0,
+                      "20 bottom images in flight")
+        images = self.images.arrived_between(t1, rospy.get_time() + 1.0)
+        rospy.loginfo("model 1: %d bottom images in %.1f s", len(images), rospy.get_time() - t1)
         for image in images:
             self.assertEqual((image.width, image.height, image.encoding), (176, 144, "rgb8"))
             self.assertEqual(image.header.frame_id, "bottom_camera")

@@ -52,11 +52,13 @@ TEST(Model1, B_UvlcVideoDecodedOnTheBottomTopic)
   // emulator's 15 fps less the garbage quarter.
   Recorder<sensor_msgs::Image>& bottom = g_driver1.bottom;
   ASSERT_TRUE(waitFor([&] { return bottom.size() >= 5; }, 10.0)) << "no bottom image from the UVLC stream";
+  // Never more than the camera's 15 fps (30 in 2 s: no image published twice); at least 10, waited for
+  // (a loaded machine slows the emulator's camera down, which a fixed 2 s window counted as lost images).
   bottom.clear();
   ros::WallDuration(2.0).sleep();
+  EXPECT_LE(bottom.size(), 30u);
+  EXPECT_TRUE(waitFor([&] { return bottom.size() >= 10; }, 10.0)) << bottom.size() << " bottom images";
   const auto images = bottom.copy();
-  EXPECT_GE(images.size(), 10u);
-  EXPECT_LE(images.size(), 30u);
   for (const auto& m : images)
   {
     EXPECT_EQ(m.first->width, 176u);

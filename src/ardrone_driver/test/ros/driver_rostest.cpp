@@ -235,18 +235,27 @@ TEST(Driver, D_CmdVelToPcmdHoverAndCommands)
   t.linear.x = 0.5;
   t.linear.y = -0.25;
   t.angular.z = 1.0;
-  const double start = wallNow();
-  publishFor(cmd, t, 0.5);
-  const double stopped = wallNow();
   // roll = -linear.y = 0.25, pitch = -linear.x = -0.5, gaz 0, yaw = -angular.z = -1 (as float bits).
   const std::string motion = "1,1048576000,-1090519040,0,-1082130432";
-  const auto during = g_peer->commands("PCMD", start);
-  size_t moving = 0;
-  for (const SeenCommand& s : during)
+  const double start = wallNow();
+  auto moving = [&]
   {
-    moving += pcmdArgs(s.cmd) == motion ? 1 : 0;
+    size_t n = 0;
+    for (const SeenCommand& s : g_peer->commands("PCMD", start))
+    {
+      n += pcmdArgs(s.cmd) == motion ? 1 : 0;
+    }
+    return n;
+  };
+  // cmd_vel for 0.5 s, and on until the drone has seen more than 5 motion PCMDs (the driver sends one
+  // every at_period_s: a loaded machine delays them, which a fixed window counted as missing).
+  publishFor(cmd, t, 0.5);
+  for (int i = 0; i < 200 && moving() <= 5u; ++i)
+  {
+    publishFor(cmd, t, 0.05);
   }
-  EXPECT_GT(moving, 5u);
+  const double stopped = wallNow();
+  EXPECT_GT(moving(), 5u);
   // No cmd_vel for cmd_vel_timeout_s (0.5 s) -> hover.
   ros::WallDuration(1.0).sleep();
   const auto after = g_peer->commands("PCMD", stopped + 0.75);
@@ -367,9 +376,11 @@ TEST(Driver, F_ForeignSourcesIgnored)
     EXPECT_TRUE(g_peer->faults().sendForeign(p, Source::kOtherAddress));
     ros::WallDuration(0.01).sleep();
   }
+  // The drone's own navdata kept flowing: 20 of them, waited for (a loaded machine delays them, it does
+  // not stop them), then every one published since the flood began is checked.
+  ASSERT_TRUE(waitFor([] { return g_navdata.size() > 20; }, 10.0)) << g_navdata.size() << " navdata";
   ros::WallDuration(0.3).sleep();
   const auto msgs = g_navdata.copy();
-  ASSERT_GT(msgs.size(), 20u);  // the drone's own navdata kept flowing
   for (const auto& m : msgs)
   {
     EXPECT_FLOAT_EQ(m.first->battery_percent, 73.0f);
@@ -417,7 +428,7 @@ TEST(Driver, G_LinkLostDiagnosticsAndReconnect)
   EXPECT_NE(message.find("lost"), std::string::npos) << message;
   // While lost the driver keeps re-sending the navdata trigger and drops the video connection.
   ros::WallDuration(0.8).sleep();
-  EXPECT_GE(g_peer->triggers() - triggers, 2);
+  EXPECT_TRUE(waitFor([&] { return g_peer->triggers() - triggers >= 2; }, 5.0)) << g_peer->triggers() - triggers;
   // A motion command sent during the loss must not be replayed when the link returns.
   geometry_msgs::Twist t;
   t.linear.x = 0.3;

@@ -85,6 +85,17 @@ class TimerPublishingCheck(unittest.TestCase):
             time.sleep(0.05)
         return False
 
+    def wait_for_stamp(self, stamp, timeout_s):
+        """Waits (wall time) until an odometry message stamped after `stamp` arrived."""
+        deadline = time.time() + timeout_s
+        while True:
+            with self.lock:
+                if self.odometry and self.odometry[-1][0] > stamp:
+                    return True
+            if time.time() >= deadline:
+                return False
+            time.sleep(0.001)
+
     def test_timer_rate(self):
         rate_hz = rospy.get_param("~rate_hz", 50.0)
         speed = rospy.get_param("~speed", 0.4)
@@ -92,9 +103,17 @@ class TimerPublishingCheck(unittest.TestCase):
         initial_x = rospy.get_param("~initial_x", 1.0)
         self.assertTrue(self.wait_for_node(), "ardrone_ekf_node did not subscribe to its inputs")
         steps = int(round(duration_s / DT))
+        late = 0
         for k in range(1, steps + 1):
-            self.publish(T0 + k * DT, speed, k)
+            t = T0 + k * DT
+            self.publish(t, speed, k)
             time.sleep(0.002)
+            # Lockstep with the node: once it publishes, sim time moves on only when the node's timer has
+            # had its turn in the last period, so a loaded machine slows the run down instead of making the
+            # node skip timer periods (which a fixed-pace /clock did: fewer messages in the window). A node
+            # that does not publish at rate_hz stops the waiting after 5 misses and fails the count below.
+            if late < 5 and t >= T0 + 0.5 and not self.wait_for_stamp(t - 1.0 / rate_hz, 2.0):
+                late += 1
         time.sleep(1.0)
         t_end = T0 + steps * DT
         with self.lock:
@@ -103,8 +122,8 @@ class TimerPublishingCheck(unittest.TestCase):
         window = (T0 + 1.0, t_end - 0.5)
         inside = [o for o in odometry if window[0] <= o[0] < window[1]]
         expected = rate_hz * (window[1] - window[0])
-        figures = "%d odometry messages in [%.1f, %.1f) s, expected %.0f; %d in all" % (
-            len(inside), window[0], window[1], expected, len(odometry))
+        figures = "%d odometry messages in [%.1f, %.1f) s, expected %.0f; %d in all; %d periods missed the lockstep" % (
+            len(inside), window[0], window[1], expected, len(odometry), late)
         print("timer publishing: " + figures)
         self.assertGreater(len(inside), 0.9 * expected, figures)
         self.assertLess(len(inside), 1.1 * expected, figures)
