@@ -85,6 +85,10 @@ class TimerPublishingCheck(unittest.TestCase):
             time.sleep(0.05)
         return False
 
+    def published(self):
+        with self.lock:
+            return bool(self.odometry)
+
     def wait_for_stamp(self, stamp, timeout_s):
         """Waits (wall time) until an odometry message stamped after `stamp` arrived."""
         deadline = time.time() + timeout_s
@@ -112,7 +116,9 @@ class TimerPublishingCheck(unittest.TestCase):
             # had its turn in the last period, so a loaded machine slows the run down instead of making the
             # node skip timer periods (which a fixed-pace /clock did: fewer messages in the window). A node
             # that does not publish at rate_hz stops the waiting after 5 misses and fails the count below.
-            if late < 5 and t >= T0 + 0.5 and not self.wait_for_stamp(t - 1.0 / rate_hz, 2.0):
+            # The lockstep starts with the node's first message (before it, the node is still starting) and
+            # allows one step more than a period: /clock in ns may fall a hair short of the timer's due time.
+            if late < 5 and self.published() and not self.wait_for_stamp(t - 1.0 / rate_hz - 1.5 * DT, 2.0):
                 late += 1
         time.sleep(1.0)
         t_end = T0 + steps * DT
