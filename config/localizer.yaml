@@ -102,6 +102,44 @@ reloc_min_inliers: 12
 # While the map keeps changing, rebuild the whole-map index at most this often (s). Default: 2.0.
 reloc_index_min_age_s: 2.0
 
+# ---- Map correction after loop closures (refined only; localizer README, "Map correction") ----------------
+# While the map is being built, every frame is a node of a 2-D pose graph: odometry edges between
+# consecutive frames (the EKF's motion), an edge per fix to the frame that mapped most of its inlier
+# cells. A fix on cells mapped loop_min_age_s or more before the frame closes a loop: the graph is
+# optimized and every frame's cells in the localizer's map are re-cast with its corrected pose.
+map_correction:
+  # Default: false.
+  enabled: false
+  # A fix on cells this much older than the frame is a loop closure (s). Default: 10.0.
+  loop_min_age_s: 10.0
+  # The map has not grown for this long: mapping is over, the graph and the map stay put (s). Default: 3.0.
+  mapping_idle_s: 3.0
+  # Odometry edge sigma between frames dt apart: min + rate * dt (m, m/s; rad, rad/s).
+  # Defaults: 0.001, 0.02, 0.0005, 0.003.
+  odom_min_sigma_xy_m: 0.001
+  odom_sigma_xy_m_per_s: 0.02
+  odom_min_sigma_yaw_rad: 0.0005
+  odom_sigma_yaw_rad_per_s: 0.003
+  # The fixes' covariance enters the graph with its sigmas multiplied by this. Default: 1.0.
+  fix_sigma_scale: 1.0
+  # Huber threshold of the fix edges (sigmas). Default: 3.0.
+  huber_k: 3.0
+  # A loop closure this far from the graph's own estimate is refused (m, rad). Defaults: 0.5, 0.15.
+  loop_gate_m: 0.5
+  loop_gate_rad: 0.15
+  # At most one optimization per this much frame time during a loop closure (s). Default: 0.5.
+  optimize_period_s: 0.5
+  # Gauss-Newton iterations per optimization. Default: 5.
+  iterations: 5
+  # The graph stops growing beyond this many frames. Default: 20000.
+  max_nodes: 20000
+  # Fixes on recent cells (tracking) as edges of the graph too; off, the EKF's trajectory, which took
+  # them, is the odometry. Default: false.
+  tracking_edges: false
+  # Loop edges carry the fix's yaw; false: x, y only (the positions along a loop closure constrain the
+  # yaw). Default: true.
+  loop_yaw: true
+
 # ---- Node ----------------------------------------------------------------------------------------------------
 # Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.
 map_frame: map

@@ -45,6 +45,7 @@ add_library(${PROJECT_NAME}_core
   src/feature_map.cpp
   src/frame_localizer.cpp
   src/kabsch.cpp
+  src/map_correction.cpp
   src/rigid_fit.cpp
   src/translation_ransac.cpp
 )
@@ -107,6 +108,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/feature_map_test.cpp
     test/unit/kabsch_test.cpp
     test/unit/localization_test.cpp
+    test/unit/map_correction_test.cpp
     test/unit/translation_ransac_test.cpp
   )
   target_include_directories(${PROJECT_NAME}_test_core PRIVATE test/common)

@@ -49,6 +49,7 @@
 #include "ardrone_ekf/estimator.h"
 #include "ardrone_ekf/ros/conversions.h"
 #include "localizer/localizer.h"
+#include "localizer/map_correction.h"
 #include "localizer/ros/conversions.h"
 #include "localizer/ros/param_reader.h"
 #include "visual_map/camera_model.h"
@@ -853,9 +854,13 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
           const double sxy = loc_cfg.node.default_sigma_xy_m, syaw = loc_cfg.node.default_sigma_yaw_rad;
           estimate.covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
         }
-        lo = loc->process(x.frame, estimate, loc_map);
+        lo = loc->process(x.frame, estimate, &loc_map);  // with the map correction, when on
       }
     }
+    if (lo.correction.optimized)
+      log << "offline_process: map correction at " << stamp << " s: " << lo.correction.cells_moved
+          << " cells re-cast, largest move " << lo.correction.max_cell_move_m << " m, chi2 "
+          << lo.correction.chi2_before << " -> " << lo.correction.chi2_after << "\n";
     if (lo.fix() && have_intrinsics && have_pose)
     {
       ++sum.fixes;
@@ -1059,6 +1064,10 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
           sum.mapping_off_at_s = p.stamp_s;
           log << "offline_process: mapping off after " << o.mapping_rounds << " round(s) (target " << k << "/" << m
               << "): " << features.size() << " cells\n";
+          if (loc && loc->mapCorrector() != nullptr)
+            log << "offline_process: map correction: " << loc->mapCorrector()->nodes() << " frames, "
+                << loc->mapCorrector()->loopEdges() << " loop closures, " << loc->mapCorrector()->optimizations()
+                << " optimizations\n";
         }
       }
     }

@@ -98,6 +98,7 @@ bool FeatureMap::upsert(DescriptorFormat format, double cell_size_m, const std::
       const int row = static_cast<int>(positions_.size());
       row_of_cell_.emplace(k, row);
       positions_.push_back(p_map_m[i]);
+      mapped_positions_.push_back(p_map_m[i]);
       buckets_of_row_.push_back(bucket);
       responses_.push_back(responses[i]);
       stamps_.push_back(stamp_s);
@@ -106,19 +107,13 @@ bool FeatureMap::upsert(DescriptorFormat format, double cell_size_m, const std::
       continue;
     }
     const int row = found->second;
-    const Eigen::Vector2i old_bucket = buckets_of_row_[row];
-    if (old_bucket != bucket)
+    if (mapped_positions_[row] != p_map_m[i])
     {
-      std::vector<int>& rows = rows_of_bucket_[key(old_bucket.x(), old_bucket.y())];
-      rows.erase(std::remove(rows.begin(), rows.end(), row), rows.end());
-      rows_of_bucket_[key(bucket.x(), bucket.y())].push_back(row);
-      buckets_of_row_[row] = bucket;
-    }
-    if (positions_[row] != p_map_m[i])
-    {
+      // A changed cell: the mapper's new feature, at its mapped position (any earlier move undone).
       stamps_[row] = stamp_s;
+      mapped_positions_[row] = p_map_m[i];
+      rebucket(row, p_map_m[i]);
     }
-    positions_[row] = p_map_m[i];
     responses_[row] = responses[i];
     descriptors.row(static_cast<int>(i)).copyTo(descriptors_.row(row));
   }
@@ -130,6 +125,7 @@ void FeatureMap::clear()
 {
   configured_ = false;
   positions_.clear();
+  mapped_positions_.clear();
   buckets_of_row_.clear();
   responses_.clear();
   stamps_.clear();
@@ -137,6 +133,41 @@ void FeatureMap::clear()
   row_of_cell_.clear();
   rows_of_bucket_.clear();
   ++version_;
+}
+
+void FeatureMap::rebucket(int row, const Eigen::Vector2d& p_m)
+{
+  const Eigen::Vector2i bucket = bucketOf(p_m);
+  const Eigen::Vector2i old_bucket = buckets_of_row_[row];
+  if (old_bucket != bucket)
+  {
+    std::vector<int>& rows = rows_of_bucket_[key(old_bucket.x(), old_bucket.y())];
+    rows.erase(std::remove(rows.begin(), rows.end(), row), rows.end());
+    rows_of_bucket_[key(bucket.x(), bucket.y())].push_back(row);
+    buckets_of_row_[row] = bucket;
+  }
+  positions_[row] = p_m;
+}
+
+std::size_t FeatureMap::move(const std::vector<int>& rows, const std::vector<Eigen::Vector2d>& p_map_m)
+{
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < rows.size() && i < p_map_m.size(); ++i)
+  {
+    const int row = rows[i];
+    if (row < 0 || static_cast<std::size_t>(row) >= positions_.size() || !p_map_m[i].allFinite() ||
+        std::abs(p_map_m[i].x()) > 1e6 || std::abs(p_map_m[i].y()) > 1e6)
+    {
+      continue;
+    }
+    rebucket(row, p_map_m[i]);
+    ++moved;
+  }
+  if (moved > 0)
+  {
+    ++version_;
+  }
+  return moved;
 }
 
 FloorFeatures FeatureMap::window(const Eigen::Vector2d& centre_m, double half_extent_m, double mapped_before_s) const

@@ -12,6 +12,7 @@
 #include <opencv2/flann.hpp>
 
 #include "localizer/kabsch.h"
+#include "localizer/map_correction.h"
 #include "localizer/rigid_fit.h"
 #include "visual_map/floor_geometry.h"
 
@@ -146,6 +147,7 @@ void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::stri
   s.add("reloc_inlier_threshold_m", p.reloc_inlier_threshold_m).unit("m").above(0.0).doc("rigid inlier distance");
   s.add("reloc_min_inliers", p.reloc_min_inliers).min(3).doc("inliers a relocalized fix needs");
   s.add("reloc_index_min_age_s", p.reloc_index_min_age_s).unit("s").min(0.0).doc("index rebuild period");
+  declareParams(s, p.map_correction);
 }
 
 void LocalizerParams::validate() const
@@ -259,6 +261,31 @@ Localizer::Localizer(const LocalizerParams& params)
     : params_(params), ransac_(ransacParams(params)), rng_(params.seed), index_(std::make_unique<WholeMapIndex>())
 {
   params_.validate();
+  if (params_.mode == Mode::kRefined && params_.map_correction.enabled)
+  {
+    corrector_ = std::make_unique<MapCorrector>(params_.map_correction);
+  }
+}
+
+LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& estimate, FeatureMap* map)
+{
+  LocalizationOutcome out = process(frame, estimate, *map);
+  switch (out.status)
+  {
+    case Status::kNoCamera:
+    case Status::kBadFrame:
+    case Status::kOutOfOrder:
+    case Status::kBadPose:
+    case Status::kBadCovariance:
+      return out;
+    default:
+      break;
+  }
+  if (corrector_ != nullptr)
+  {
+    out.correction = corrector_->observe(frame.stamp_s, estimate, out, map);
+  }
+  return out;
 }
 
 Localizer::~Localizer() = default;

@@ -103,6 +103,21 @@ public:
   {
     return descriptors_;
   }
+  // When row i was mapped (s; NaN: unknown) and where the mapper put it (before any move()).
+  double stamp(std::size_t row) const
+  {
+    return stamps_[row];
+  }
+  const Eigen::Vector2d& mappedPosition(std::size_t row) const
+  {
+    return mapped_positions_[row];
+  }
+
+  // Moves rows (map correction after a loop closure): positions()[rows[i]] = p_map_m[i]; the bucket
+  // index follows. The position as mapped is kept: a later upsert() of the same cell with the same
+  // mapped position (a snapshot re-sending it) keeps the moved one; a changed cell replaces it.
+  // Rows out of range or non-finite positions are skipped. Returns the rows moved.
+  std::size_t move(const std::vector<int>& rows, const std::vector<Eigen::Vector2d>& p_map_m);
 
 private:
   static std::int64_t key(int x, int y)
@@ -118,7 +133,10 @@ private:
   double cell_size_m_ = 0.0;
   std::uint64_t version_ = 0;
 
+  void rebucket(int row, const Eigen::Vector2d& p_m);
+
   std::vector<Eigen::Vector2d> positions_;
+  std::vector<Eigen::Vector2d> mapped_positions_;  // as upserted; positions_ differ once moved
   std::vector<Eigen::Vector2i> buckets_of_row_;
   std::vector<float> responses_;
   std::vector<double> stamps_;  // when each row was mapped (NaN: unknown)

@@ -17,6 +17,7 @@
 #include "localizer/descriptor_matching.h"
 #include "localizer/feature_map.h"
 #include "localizer/kabsch.h"
+#include "localizer/map_correction_params.h"
 #include "localizer/point_pair.h"
 #include "localizer/translation_ransac.h"
 #include "visual_map/camera_model.h"
@@ -111,6 +112,9 @@ struct LocalizerParams
   int reloc_min_inliers = 12;
   // Rebuild the whole-map index at most this often while the map keeps changing (s of frame time).
   double reloc_index_min_age_s = 2.0;
+
+  // kRefined: correct the map being built after loop closures (MapCorrector, map_correction.h).
+  MapCorrectionParams map_correction;
 
   // Throws std::invalid_argument (ardrone_common::ParamError) naming the first bad value: the
   // ranges of declareParams(), then window_max_margin_m >= window_min_margin_m.
@@ -227,10 +231,14 @@ struct LocalizationOutcome
   std::vector<bool> inlier;
 
   StageTimes times;
+
+  MapCorrectionStep correction;  // what the map correction did after this frame (process() with a map pointer)
 };
 
 // Frame-to-map localization of section 3.4, with the lost/found logic. One instance per camera
 // stream; frames must come in stamp order. Not thread-safe.
+class MapCorrector;
+
 class Localizer
 {
 public:
@@ -248,6 +256,15 @@ public:
 
   // One frame against `map` with the estimate at the frame's stamp.
   LocalizationOutcome process(const Frame& frame, const PoseEstimate& estimate, const FeatureMap& map);
+  // The same, then, in kRefined with map_correction.enabled, the map correction (MapCorrector) on
+  // *map: after a loop closure the cells of the map being built move. Call before merging the
+  // frame's own cells.
+  LocalizationOutcome process(const Frame& frame, const PoseEstimate& estimate, FeatureMap* map);
+  // The map correction, when on (nullptr otherwise).
+  const MapCorrector* mapCorrector() const
+  {
+    return corrector_.get();
+  }
 
   // Forget the lost/found history and the last stamp (after a map change or a time jump).
   void reset();
@@ -285,6 +302,7 @@ private:
   TranslationRansac ransac_;
   std::mt19937_64 rng_;
   std::unique_ptr<WholeMapIndex> index_;
+  std::unique_ptr<MapCorrector> corrector_;
   std::optional<double> last_stamp_s_;
   int failures_ = 0;
   bool lost_ = false;

@@ -256,7 +256,7 @@ void LocalizerNode::featuresCallback(const ardrone_msgs::FrameFeatures::ConstPtr
     }
     else
     {
-      out = localizer_->process(frame, estimate, map_);
+      out = localizer_->process(frame, estimate, &map_);  // with the map correction, when on
       if (out.fix())
       {
         pose_pub_.publish(toPoseMsg(out, estimate, msg->header.stamp, config_.node.map_frame));
