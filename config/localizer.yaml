@@ -70,10 +70,11 @@ refined_min_spread_m: 0.1
 # Loop closure while mapping: when > 0, a frame is first matched against only the window's cells mapped
 # at least this long (s of frame time) before it, and a fix from those is taken; otherwise the whole window
 # is tried. Fixes against cells a few frames old only confirm the estimate's own drift; cells from an
-# earlier pass over the same floor correct it. 0 = off. Default: 0 (gym, 3 rounds offline, refined: 5 s gave
-# 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with
-# mapping from 0.7 m; 10 and 20 s the same as 5).
-refined_min_cell_age_s: 0.0
+# earlier pass over the same floor correct it. 0 = off. Default: 10, as map_correction/loop_min_age_s: the
+# loop closures then come from old cells alone (alone, without the map correction, it changed little:
+# gym, 3 rounds offline, refined: 5 s gave 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from
+# 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with mapping from 0.7 m; 10 and 20 s the same as 5).
+refined_min_cell_age_s: 10.0
 
 # ---- Covariance of a fix ---------------------------------------------------------------------------------
 # Floors of the published standard deviations (the fit does not see the map's own error), in m and rad,
@@ -108,8 +109,8 @@ reloc_index_min_age_s: 2.0
 # cells. A fix on cells mapped loop_min_age_s or more before the frame closes a loop: the graph is
 # optimized and every frame's cells in the localizer's map are re-cast with its corrected pose.
 map_correction:
-  # Default: false.
-  enabled: false
+  # Default: true.
+  enabled: true
   # A fix on cells this much older than the frame is a loop closure (s). Default: 10.0.
   loop_min_age_s: 10.0
   # The map has not grown for this long: mapping is over, the graph and the map stay put (s). Default: 3.0.
@@ -137,8 +138,8 @@ map_correction:
   # them, is the odometry. Default: false.
   tracking_edges: false
   # Loop edges carry the fix's yaw; false: x, y only (the positions along a loop closure constrain the
-  # yaw). Default: true.
-  loop_yaw: true
+  # yaw). Default: false.
+  loop_yaw: false
 
 # ---- Node ----------------------------------------------------------------------------------------------------
 # Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.

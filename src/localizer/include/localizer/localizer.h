@@ -92,7 +92,7 @@ struct LocalizerParams
   // window's cells mapped at least this long (s) before it; a fix from them is taken, otherwise
   // the whole window is tried. Fixes against cells a few frames old only confirm the estimate's
   // own drift; older cells (an earlier pass over the same floor) correct it. 0 = off.
-  double refined_min_cell_age_s = 0.0;
+  double refined_min_cell_age_s = 10.0;
 
   // Covariance floors of a fix (the inlier spread does not see the map's own error), and
   // kPaper's yaw sigma when it corrects yaw.

@@ -18,7 +18,7 @@ namespace localizer
 // has not grown for mapping_idle_s: after the mapping rounds nothing changes.
 struct MapCorrectionParams
 {
-  bool enabled = false;
+  bool enabled = true;
   double loop_min_age_s = 10.0;  // anchor this much older than the frame: a loop closure
   double mapping_idle_s = 3.0;   // no new cell for this long: mapping over, graph frozen
   // Odometry edge between consecutive frames dt apart: sigma = min + rate * dt.
@@ -37,7 +37,7 @@ struct MapCorrectionParams
   bool tracking_edges = false;
   // Loop edges carry the fix's yaw; off, only its x, y (a yaw from a footprint that overlaps the old
   // cells only in part is poor; the positions along a loop closure constrain the yaw anyway).
-  bool loop_yaw = true;
+  bool loop_yaw = false;
 
   void validate() const;  // throws ardrone_common::ParamError naming the first bad value
 };
