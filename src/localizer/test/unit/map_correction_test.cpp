@@ -29,6 +29,7 @@ struct Flight
   int outlier_frame = -1;  // this loop frame's fix is displaced by outlier_offset_m
   Eigen::Vector2d outlier_offset_m = Eigen::Vector2d(0.3, 0.0);
   double loop_fix_offset_m = 0.0;  // every loop fix off by this in x
+  bool loop_yaw = true;            // the loop fixes' yaw is exact here: use it
 };
 
 struct Truth
@@ -59,6 +60,7 @@ Eigen::Vector2d truePosition(double s)  // arc length along the rectangle, start
 Truth fly(const Flight& f, MapCorrectionParams params = MapCorrectionParams())
 {
   params.enabled = true;
+  params.loop_yaw = f.loop_yaw;
   MapCorrector corrector(params);
   FeatureMap map(1.0);
   Truth t;
@@ -210,6 +212,12 @@ TEST(MapCorrection, LoopClosureCorrectsTheYawDriftOfTheMap)
   EXPECT_LT(t.rms_after_m, 0.015);
   std::printf("map RMS error: %.1f mm as mapped, %.1f mm corrected (%zu loop closures, %zu optimizations)\n",
               1e3 * t.rms_before_m, 1e3 * t.rms_after_m, t.loops, t.optimizations);
+  // The default, x, y only: the 1 m of closure along one side constrains the yaw less.
+  Flight xy;
+  xy.loop_yaw = false;
+  const Truth u = fly(xy);
+  EXPECT_LT(u.rms_after_m, 0.8 * u.rms_before_m);
+  std::printf("x, y loop edges only: %.1f mm corrected\n", 1e3 * u.rms_after_m);
 }
 
 TEST(MapCorrection, NothingMovesWithoutALoopClosure)
