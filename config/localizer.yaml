@@ -70,10 +70,11 @@ refined_min_spread_m: 0.1
 # Loop closure while mapping: when > 0, a frame is first matched against only the window's cells mapped
 # at least this long (s of frame time) before it, and a fix from those is taken; otherwise the whole window
 # is tried. Fixes against cells a few frames old only confirm the estimate's own drift; cells from an
-# earlier pass over the same floor correct it. 0 = off. Default: 0 (gym, 3 rounds offline, refined: 5 s gave
-# 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with
-# mapping from 0.7 m; 10 and 20 s the same as 5).
-refined_min_cell_age_s: 0.0
+# earlier pass over the same floor correct it. 0 = off. Default: 10, as map_correction/loop_min_age_s: the
+# loop closures then come from old cells alone (alone, without the map correction, it changed little:
+# gym, 3 rounds offline, refined: 5 s gave 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from
+# 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with mapping from 0.7 m; 10 and 20 s the same as 5).
+refined_min_cell_age_s: 10.0
 
 # ---- Covariance of a fix ---------------------------------------------------------------------------------
 # Floors of the published standard deviations (the fit does not see the map's own error), in m and rad,
@@ -101,6 +102,44 @@ reloc_inlier_threshold_m: 0.04
 reloc_min_inliers: 12
 # While the map keeps changing, rebuild the whole-map index at most this often (s). Default: 2.0.
 reloc_index_min_age_s: 2.0
+
+# ---- Map correction after loop closures (refined only; localizer README, "Map correction") ----------------
+# While the map is being built, every frame is a node of a 2-D pose graph: odometry edges between
+# consecutive frames (the EKF's motion), an edge per fix to the frame that mapped most of its inlier
+# cells. A fix on cells mapped loop_min_age_s or more before the frame closes a loop: the graph is
+# optimized and every frame's cells in the localizer's map are re-cast with its corrected pose.
+map_correction:
+  # Default: true.
+  enabled: true
+  # A fix on cells this much older than the frame is a loop closure (s). Default: 10.0.
+  loop_min_age_s: 10.0
+  # The map has not grown for this long: mapping is over, the graph and the map stay put (s). Default: 3.0.
+  mapping_idle_s: 3.0
+  # Odometry edge sigma between frames dt apart: min + rate * dt (m, m/s; rad, rad/s).
+  # Defaults: 0.001, 0.02, 0.0005, 0.003.
+  odom_min_sigma_xy_m: 0.001
+  odom_sigma_xy_m_per_s: 0.02
+  odom_min_sigma_yaw_rad: 0.0005
+  odom_sigma_yaw_rad_per_s: 0.003
+  # The fixes' covariance enters the graph with its sigmas multiplied by this. Default: 1.0.
+  fix_sigma_scale: 1.0
+  # Huber threshold of the fix edges (sigmas). Default: 3.0.
+  huber_k: 3.0
+  # A loop closure this far from the graph's own estimate is refused (m, rad). Defaults: 0.5, 0.15.
+  loop_gate_m: 0.5
+  loop_gate_rad: 0.15
+  # At most one optimization per this much frame time during a loop closure (s). Default: 0.5.
+  optimize_period_s: 0.5
+  # Gauss-Newton iterations per optimization. Default: 5.
+  iterations: 5
+  # The graph stops growing beyond this many frames. Default: 20000.
+  max_nodes: 20000
+  # Fixes on recent cells (tracking) as edges of the graph too; off, the EKF's trajectory, which took
+  # them, is the odometry. Default: false.
+  tracking_edges: false
+  # Loop edges carry the fix's yaw; false: x, y only (the positions along a loop closure constrain the
+  # yaw). Default: false.
+  loop_yaw: false
 
 # ---- Node ----------------------------------------------------------------------------------------------------
 # Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.
