@@ -408,11 +408,17 @@ std::string formatRoundTable(const std::vector<RoundStats>& stats)
     s << " |\n";
   };
   s << std::fixed;
+  // Shares to a tenth of a percent: the bounds (95 % within 3 sigma, 80 % within 1 sigma)
+  // must not be decided by rounding.
+  const auto percent1 = [](double share)
+  {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << 100.0 * share << "%";
+    return o.str();
+  };
   row("round", [](const RoundStats& r) { return std::to_string(r.round + 1); });
-  row("samples within 3 sigma",
-      [](const RoundStats& r) { return std::to_string(std::lround(100.0 * r.within_3sigma)) + "%"; });
-  row("samples within 1 sigma",
-      [](const RoundStats& r) { return std::to_string(std::lround(100.0 * r.within_1sigma)) + "%"; });
+  row("samples within 3 sigma", [&](const RoundStats& r) { return percent1(r.within_3sigma); });
+  row("samples within 1 sigma", [&](const RoundStats& r) { return percent1(r.within_1sigma); });
   const auto fixed2 = [](double v)
   {
     std::ostringstream o;
