@@ -1,4 +1,4 @@
-#include "ardrone_tools/offline_metrics.h"
+#include "ardrone_tools/ros/offline_metrics.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -47,7 +47,7 @@
 #include "ardrone_ekf/config_yaml.h"
 #include "ardrone_ekf/estimator.h"
 #include "ardrone_ekf/ros/conversions.h"
-#include "ardrone_tools/offline_metrics.h"
+#include "ardrone_tools/ros/offline_metrics.h"
 #include "localizer/localizer.h"
 #include "localizer/map_correction.h"
 #include "localizer/ros/conversions.h"

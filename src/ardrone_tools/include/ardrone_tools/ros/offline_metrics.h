@@ -1,5 +1,5 @@
-#ifndef ARDRONE_TOOLS_OFFLINE_METRICS_H
-#define ARDRONE_TOOLS_OFFLINE_METRICS_H
+#ifndef ARDRONE_TOOLS_ROS_OFFLINE_METRICS_H
+#define ARDRONE_TOOLS_ROS_OFFLINE_METRICS_H
 
 #include <ostream>
 #include <string>
@@ -31,4 +31,4 @@ bool writeMetrics(const RunSeries& series, int rounds, bool localization, const 
 
 }  // namespace ardrone_tools
 
-#endif  // ARDRONE_TOOLS_OFFLINE_METRICS_H
+#endif  // ARDRONE_TOOLS_ROS_OFFLINE_METRICS_H
