@@ -94,7 +94,11 @@ class SimClosedLoop(unittest.TestCase):
             sys.stderr.write("round %d: horizontal RMS error %.4f m, localized %.3f\n" % (n, r, loc))
         for n, r in enumerate(rms, start=1):
             self.assertLess(r, rospy.get_param("~max_rms_xy_m", 0.10), "round %d RMS %.4f m" % (n, r))
-        self.assertLess(rms[-1], rospy.get_param("~max_growth", 1.5) * rms[0], "the error grows: %s" % rms)
+        # Growth: at most max_growth times round 1, or round 1 plus max_growth_m, whichever is larger. At a
+        # round-1 error of a few cm the ratio is run-to-run noise (the mapping round depends on the
+        # autopilot's timing); dead reckoning grows by 8-10 cm from round 1 to round 2.
+        allowed = max(rospy.get_param("~max_growth", 1.5) * rms[0], rms[0] + rospy.get_param("~max_growth_m", 0.0))
+        self.assertLess(rms[-1], allowed, "the error grows: %s" % rms)
         self.assertGreater(localized[-1], rospy.get_param("~min_localized_fraction", 0.5))
 
 
