@@ -719,9 +719,9 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
   double* cpu_localizer = &cpu["localizer"];
   double* cpu_features = &cpu["feature_map"];
   double* cpu_post = &cpu["post"];
-  // The estimates bag's topics, alive as long as the sink that writes them.
   // The series round_errors would read from the estimates bag, for metrics.json (round_metrics.h).
   RunSeries series;
+  // The estimates bag's topics, alive as long as the sink that writes them.
   const std::string out_odometry = "/ardrone_ekf/odometry", out_pose = "/localizer/pose",
                     out_result = "/localizer/result", out_truth = kTruth, out_status = kStatus;
   OrderedSink sink(1024);
