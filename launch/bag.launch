@@ -91,6 +91,12 @@
     <param name="frames_file" value="$(dirname)/../config/frames.yaml"/>
     <!-- Play once the EKF (and the live bridge) listen. -->
     <rosparam param="ready_topics" subst_value="true">$(eval '[' + ', '.join((['/ardrone/imu', '/ardrone/velocity'] if ekf else []) + (['/ardrone_autonomy/input/ardrone/navdata'] if bridge == 'live' else [])) + ']')</rosparam>
+    <!-- After playback the EKF must have received every imu, velocity and sonar message played
+         (its diagnostics' "received"): a shortfall counts as messages_dropped. -->
+    <rosparam if="$(arg ekf)" param="delivery_checks">
+      [[/ardrone/imu, "ardrone_ekf: imu"], [/ardrone/velocity, "ardrone_ekf: velocity"],
+       [/ardrone/sonar, "ardrone_ekf: sonar"]]
+    </rosparam>
     <!-- Truth (played from the bag) and every estimate the stack makes. -->
     <rosparam param="record_topics">
       [/ground_truth/odometry, /ardrone_ekf/odometry, /ardrone_ekf/surface_height,

@@ -6,7 +6,11 @@ recorded ground truth must match the live one's within tolerance. Both dead-reck
 machine gets through in time, live and in the replay alike, so the two runs would differ. The live
 run flies at speed 1: faster than real time on a loaded machine the EKF and rosbag record lose
 navdata (seq gaps), and a filter that missed messages is not the one the bag replays; both runs
-must report no sensor message lost. When the live run left a map
+must report no sensor message lost, the live bag must hold the EKF's inputs from the take-off on
+(run_summary.json's recording; a loaded machine once left a live bag 1 s shorter than the
+flight, most likely a recorder connected after the take-off, and its replay differed from the live
+EKF by 2 cm), and the replayed EKF must have
+received every message played (bag_summary.json's delivery). When the live run left a map
 (sim.launch with visual_map), the replay rebuilds it and the two texture maps must agree. The same
 flight rewritten as ardrone_autonomy would have recorded it goes through bag.launch too."""
 import os
@@ -30,7 +34,10 @@ def live_run(tmp_path_factory):
     ok, message, counts = bag_state(os.path.join(live_dir, "run.bag"))
     assert ok, message
     assert counts.get("/ardrone/bottom/image_raw", 0) > 100, counts  # what mapping will need
-    pipeline = load_json(os.path.join(live_dir, "run_summary.json"))["pipeline"]
+    summary = load_json(os.path.join(live_dir, "run_summary.json"))
+    # A bag whose recording began after the take-off is not the flight the live EKF saw.
+    assert summary["recording"]["complete"], summary["recording"]
+    pipeline = summary["pipeline"]
     assert pipeline["nodes"].get("ardrone_ekf: filter", {}).get("messages_dropped") == 0, \
         ("the live EKF lost sensor messages: its errors are not the bag's", pipeline)
     return live_dir, bag_metrics(os.path.join(live_dir, "run.bag"))["ekf"]

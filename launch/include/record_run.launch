@@ -11,7 +11,8 @@
   <arg name="summary" default="" doc="JSON run summary to write ('' = none)"/>
   <arg name="images" default="true" doc="also record /ardrone/bottom/image_raw"/>
   <arg name="compression" default="lz4" doc="none, lz4 or bz2"/>
-  <arg name="ready_topics" default="[/ground_truth/odometry]" doc="the flight starts once these are recorded"/>
+  <arg name="ready_topics" default="[/ground_truth/odometry, /ardrone/imu, /ardrone/velocity, /ardrone/sonar]"
+       doc="the flight starts once the recorder is connected to these ([] = at once); RESULTS/run_summary.json's recording says whether each was recorded from before the take-off"/>
   <arg name="watch_node" default="/autopilot" doc="end the run if this node dies ('' = no watch)"/>
   <arg name="timeout_s" default="0.0" doc="wall-clock limit of the run, s (0 = none)"/>
   <arg name="required" default="true" doc="the launch ends when the supervisor exits"/>

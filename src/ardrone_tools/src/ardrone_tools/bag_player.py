@@ -38,6 +38,12 @@ Private parameters (all checked; unknown ones are warned about):
   ~rate_control_topic (str) rosbag play waits whenever this topic (the EKF's output) lags the bag by
                            more than ~rate_control_max_delay_s: a loaded machine slows the replay
                            down instead of dropping the stack's input ('' = no such control)
+  ~delivery_checks (list)  [played topic, diagnostics status name] pairs: after playback, each status's
+                           "received" count must reach the number of messages the bag played on
+                           its topic; what is short (messages a subscriber never got, e.g. at the
+                           start before its connection was up, where seq gaps cannot show) is
+                           counted into the summary's pipeline messages_dropped ([] = no check)
+  ~delivery_timeout_s (float) wall seconds to wait for those counts after playback
 """
 import os
 import shutil
@@ -52,6 +58,7 @@ import rosgraph
 import rospy
 import rosservice
 from ardrone_msgs.srv import SetPose, SetPoseRequest
+from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from roslib.packages import find_node
 
@@ -85,6 +92,8 @@ PARAMS = {
     "rate_control_topic": (str, ""),
     "rate_control_max_delay_s": (float, 0.5),
     "set_pose_service": (str, "/ardrone_ekf/set_pose"),
+    "delivery_checks": (list, []),
+    "delivery_timeout_s": (float, 10.0),
 }
 
 
@@ -103,6 +112,10 @@ def read_params():
         raise ValueError("rate must be > 0 and start >= 0 (got rate %r, start %r)" % (values["rate"], values["start"]))
     if values["bridge_mode"] not in ("convert", "live"):
         raise ValueError("parameter ~bridge_mode must be convert or live, got %r" % values["bridge_mode"])
+    if not all(isinstance(c, list) and len(c) == 2 and all(isinstance(x, str) for x in c)
+               for c in values["delivery_checks"]):
+        raise ValueError("parameter ~delivery_checks must be a list of [topic, status name] pairs, got %r"
+                         % (values["delivery_checks"],))
     if values["compression"] not in ("none", "lz4", "bz2"):
         raise ValueError("parameter ~compression must be none, lz4 or bz2")
     ns = rospy.get_name() + "/"
@@ -180,6 +193,53 @@ def set_pose_from_truth(service, truth, timeout_s):
     return resp.success, resp.message
 
 
+def played_counts(path, topics, start_offset_s):
+    """How many messages rosbag play -s start_offset_s publishes on each of `topics`."""
+    counts = dict.fromkeys(topics, 0)
+    with rosbag.Bag(path) as bag:
+        start = genpy.Time.from_sec(bag.get_start_time() + start_offset_s)
+        for topic, _, _ in bag.read_messages(topics=list(topics), start_time=start, raw=True):
+            counts[topic] += 1
+    return counts
+
+
+class ReceivedCounts(object):
+    """The "received" value of each diagnostics status, by status name (the EKF reports one status
+    per input)."""
+
+    def __init__(self, topic):
+        self.received = {}
+        self.lock = threading.Lock()
+        rospy.Subscriber(topic, DiagnosticArray, self.on_diagnostics, queue_size=20)
+
+    def on_diagnostics(self, msg):
+        for status in msg.status:
+            for kv in status.values:
+                if kv.key == "received":
+                    try:
+                        value = int(float(kv.value))
+                    except ValueError:
+                        continue
+                    with self.lock:
+                        self.received[status.name] = value
+
+    def get(self, name):
+        with self.lock:
+            return self.received.get(name)
+
+
+def delivery_shortfall(played, received):
+    """{topic: {played, received, missing}} and the total missing, from the bag's counts and the
+    subscribers' (None: the status never reported; counted as all missing)."""
+    out, total = {}, 0
+    for topic, n in sorted(played.items()):
+        got = received.get(topic)
+        missing = n if got is None else max(0, n - got)
+        out[topic] = {"played": n, "received": got, "missing": missing}
+        total += missing
+    return out, total
+
+
 class ClockKeeper(object):
     """Keeps /clock running at wall rate after rosbag play has ended, so that nodes waiting on
     timeouts in simulated time (a tf lookup with a timeout, a timer) finish their work and serve
@@ -218,6 +278,7 @@ class BagPlayer(object):
         self.recorder_name = rospy.get_namespace().rstrip("/") + "/" + rospy.get_name().split("/")[-1] + "_recorder"
         # What the replayed stack lost (frames dropped, sensor messages missing), as in run_summary.json.
         self.pipeline = PipelineMonitor("/diagnostics")
+        self.received = ReceivedCounts("/diagnostics") if params["delivery_checks"] else None
 
     def write_summary(self):
         write_json(self.summary, os.path.join(self.results, "bag_summary.json"))
@@ -331,9 +392,35 @@ class BagPlayer(object):
         self.play_path = self.converted
         return converted
 
+    def check_delivery(self, report):
+        """Did the stack get every message played on the checked topics? Counts the shortfall into
+        the pipeline section (as messages_dropped) and the summary's "delivery"."""
+        statuses = dict(self.p["delivery_checks"])
+        if not statuses:
+            return
+        if report["remaps"]:
+            rospy.loginfo("bag_player: delivery not checked (the live bridge publishes the stack's input)")
+            return
+        played = played_counts(self.play_path, [t for t in statuses if t in report["play_topics"]],
+                               self.p["start"])
+        deadline = time.time() + self.p["delivery_timeout_s"]
+        while True:
+            received = {t: self.received.get(statuses[t]) for t in played}
+            detail, missing = delivery_shortfall(played, received)
+            if missing == 0 or time.time() > deadline or rospy.is_shutdown():
+                break
+            time.sleep(0.2)
+        self.summary["delivery"] = detail
+        self.pipeline.reports["bag_player: delivery"] = {"messages_dropped": missing}
+        if missing:
+            rospy.logwarn("bag_player: %d played messages never reached their subscriber: %s", missing,
+                          ", ".join("%s %s of %d" % (t, d["received"], d["played"]) for t, d in detail.items()
+                                    if d["missing"]))
+
     def finish(self, report):
         """After a complete playback: lets the stack finish, saves the map; returns the outcome."""
         time.sleep(self.p["linger_s"])
+        self.check_delivery(report)
         outcome = "success"
         if self.p["mapping"] and report["has_images"]:
             partial = os.path.join(self.results, ".map.partial")

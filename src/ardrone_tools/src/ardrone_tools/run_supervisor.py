@@ -7,7 +7,11 @@ Private parameters (all checked; unknown ones are warned about):
   ~bag (str)              bag file to write ('' = do not record)
   ~topics (list of str)   topics to record
   ~extra_topics (list)    more topics to record (e.g. images, switched on by the launch)
-  ~ready_topics (list)    the flight starts once the recorder subscribes to these
+  ~ready_topics (list)    the flight starts once the recorder is connected to a publisher of each
+                          (its bus info, not only its registration at the master: on a loaded
+                          machine the connections come up seconds later, and a flight started
+                          earlier is recorded without its start); the summary's "recording" says
+                          whether each was recorded from before the take-off
   ~compression (str)      none | lz4 | bz2
   ~done_topic (str)       std_msgs/Bool, latched (true = flown as planned)
   ~start_topic (str)      std_msgs/Empty, latched, published when the recorder is ready
@@ -32,7 +36,9 @@ import os
 import signal
 import subprocess
 import time
+from xmlrpc.client import ServerProxy
 
+import rosbag
 import rosgraph
 import rospy
 from diagnostic_msgs.msg import DiagnosticArray
@@ -94,6 +100,42 @@ class PipelineMonitor(object):
 
     def section(self):
         return pipeline_section(dict(self.reports))
+
+
+TAKEOFF_TOPIC = "/ardrone/takeoff"
+
+
+def recording_start(bag_path, topics):
+    """Whether the bag holds each of `topics` from the take-off on: {"takeoff_s", "first_s":
+    {topic: stamp or None}, "late": [topics first recorded more than 1.5 of their periods after
+    the take-off, or never], "complete"}. Without a recorded take-off (nothing flew, or it was
+    missed) every topic is late."""
+    first = {}
+    with rosbag.Bag(bag_path) as bag:
+        info = bag.get_type_and_topic_info().topics
+        for topic in [TAKEOFF_TOPIC] + list(topics):
+            first[topic] = None
+            for _, _, t in bag.read_messages(topics=[topic], raw=True):
+                first[topic] = t.to_sec()
+                break
+    takeoff = first.pop(TAKEOFF_TOPIC)
+
+    def late(topic):
+        if first[topic] is None or takeoff is None:
+            return True
+        frequency = info[topic].frequency if topic in info else None
+        return first[topic] > takeoff + (1.5 / frequency if frequency else 0.0)
+    missing = sorted(t for t in first if late(t))
+    return {"takeoff_s": takeoff, "first_s": first, "late": missing, "complete": not missing}
+
+
+def connected_inputs(node_uri, caller_id):
+    """The topics on which the node at node_uri has a connected inbound (subscriber) link."""
+    code, _, info = ServerProxy(node_uri).getBusInfo(caller_id)
+    if code != 1:
+        return set()
+    # [connection id, peer, direction, transport, topic, connected, ...]
+    return {c[4] for c in info if len(c) > 4 and c[2] == "i" and (len(c) < 6 or c[5])}
 
 
 def read_params():
@@ -171,7 +213,16 @@ class RunSupervisor(object):
         except (rosgraph.MasterError, OSError):
             return False
         subs = {topic: nodes for topic, nodes in subscribers}
-        return all(self.recorder_name in subs.get(t, []) for t in self.p["ready_topics"])
+        if not all(self.recorder_name in subs.get(t, []) for t in self.p["ready_topics"]):
+            return False
+        if not self.p["ready_topics"]:
+            return True
+        try:
+            connected = connected_inputs(self.master.lookupNode(self.recorder_name), rospy.get_name())
+        except (rosgraph.MasterError, OSError) as e:
+            rospy.logwarn_throttle(5.0, "run_supervisor: cannot read the recorder's connections: %s", e)
+            return False
+        return all(t in connected for t in self.p["ready_topics"])
 
     def node_alive(self, name):
         try:
@@ -225,6 +276,12 @@ class RunSupervisor(object):
             "message_counts": counts,
             "pipeline": self.pipeline.section(),
         }
+        if self.p["bag"] and self.p["ready_topics"] and bag_ok:
+            summary["recording"] = recording_start(self.p["bag"], self.p["ready_topics"])
+            if not summary["recording"]["complete"]:
+                rospy.logwarn("run_supervisor: the bag misses the start of the flight on %s (first recorded after "
+                              "the take-off at %s s): a replay of it is not the flight that was flown",
+                              ", ".join(summary["recording"]["late"]), summary["recording"]["takeoff_s"])
         if not summary["pipeline"]["clean"]:
             rospy.logwarn("run_supervisor: the pipeline dropped %d and was late on %d frames and lost %d sensor "
                           "messages: this run's figures depend on the machine's load",

@@ -51,3 +51,42 @@ def test_bag_state_reports_missing_and_active_bags(tmp_path):
     (tmp_path / "junk.bag").write_bytes(b"not a bag")
     ok, message, _ = bag_state(str(tmp_path / "junk.bag"))
     assert not ok and "cannot be read" in message
+
+
+def write_flight_bag(path, sonar_from_s):
+    """Imu at 200 Hz and sonar at 25 Hz (from sonar_from_s), a take-off at 1.0 s."""
+    import genpy
+    import rosbag
+    from sensor_msgs.msg import Imu, Range
+    from std_msgs.msg import Empty
+    with rosbag.Bag(path, "w") as bag:
+        for i in range(400):
+            t = genpy.Time.from_sec(0.5 + 0.005 * i)
+            bag.write("/ardrone/imu", Imu(), t)
+        for i in range(40):
+            t = genpy.Time.from_sec(sonar_from_s + 0.04 * i)
+            bag.write("/ardrone/sonar", Range(), t)
+        bag.write("/ardrone/takeoff", Empty(), genpy.Time.from_sec(1.0))
+
+
+def test_recording_start_flags_topics_recorded_only_after_the_take_off(tmp_path):
+    from ardrone_tools.run_supervisor import recording_start
+    topics = ["/ardrone/imu", "/ardrone/sonar"]
+    # Sonar first recorded 0.05 s after the take-off: within 1.5 of its 0.04 s periods.
+    write_flight_bag(str(tmp_path / "a.bag"), sonar_from_s=1.05)
+    r = recording_start(str(tmp_path / "a.bag"), topics)
+    assert r["complete"] and r["late"] == [] and abs(r["takeoff_s"] - 1.0) < 1e-6, r
+    # 0.3 s after it: the bag misses the start of the flight on that topic.
+    write_flight_bag(str(tmp_path / "b.bag"), sonar_from_s=1.3)
+    r = recording_start(str(tmp_path / "b.bag"), topics + ["/never/recorded"])
+    assert not r["complete"] and r["late"] == ["/ardrone/sonar", "/never/recorded"], r
+    assert r["first_s"]["/never/recorded"] is None
+
+
+def test_delivery_shortfall_counts_what_never_reached_the_subscriber():
+    from ardrone_tools.bag_player import delivery_shortfall
+    detail, missing = delivery_shortfall({"/a": 100, "/b": 10, "/c": 5}, {"/a": 100, "/b": 7, "/c": None})
+    assert missing == 3 + 5
+    assert detail["/a"]["missing"] == 0 and detail["/b"]["missing"] == 3 and detail["/c"]["missing"] == 5
+    # A subscriber that got more than was played (it also listened before the bag) is not short.
+    assert delivery_shortfall({"/a": 10}, {"/a": 12})[1] == 0
