@@ -1,3 +1,5 @@
+#include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -5,6 +7,7 @@
 
 #include "localizer/descriptor_matching.h"
 #include "localizer/feature_map.h"
+#include "synthetic_floor.h"
 
 namespace localizer
 {
@@ -158,6 +161,104 @@ TEST(DescriptorMatching, NearestNeighbourRatioAndCrossCheck)
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h[0].train, 1);
   EXPECT_EQ(h[0].distance, 24.0F);  // Hamming bits
+}
+
+// bruteForceMatch's fast path must give cv::BFMatcher's matches bit for bit: same rows, same
+// float distances, same ties, same ratio-test and cross-check decisions.
+void expectSameAsOpenCv(const cv::Mat& query, const cv::Mat& train, const std::string& what)
+{
+  for (double ratio : {0.0, 0.8, 0.95})
+  {
+    for (bool cross : {false, true})
+    {
+      MatchingParams p;
+      p.ratio = ratio;
+      p.cross_check = cross;
+      const std::vector<DescriptorMatch> fast = bruteForceMatch(query, train, DescriptorFormat::kFloat32, p);
+      const std::vector<DescriptorMatch> ref = bruteForceMatchOpenCv(query, train, DescriptorFormat::kFloat32, p);
+      ASSERT_EQ(fast.size(), ref.size()) << what << " ratio " << ratio << " cross " << cross;
+      for (std::size_t i = 0; i < fast.size(); ++i)
+      {
+        ASSERT_EQ(fast[i].query, ref[i].query) << what << " match " << i;
+        ASSERT_EQ(fast[i].train, ref[i].train) << what << " match " << i;
+        ASSERT_EQ(std::memcmp(&fast[i].distance, &ref[i].distance, sizeof(float)), 0)
+            << what << " match " << i << ": " << fast[i].distance << " vs " << ref[i].distance;
+      }
+    }
+  }
+}
+
+bool cpuHasAvx2Fma()
+{
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+TEST(DescriptorMatching, FastPathGivesOpenCvsMatchesBitForBit)
+{
+  // Real SIFT descriptors: two overlapping views of a drawn floor, and every prefix size up to 9 rows
+  // (the kernel's short blocks of 4 queries and 2 train rows).
+  const synthetic::Floor floor =
+      synthetic::Floor::generate(Eigen::Vector2d(-1.5, -1.5), Eigen::Vector2d(1.5, 1.5), 0.005, 3);
+  const synthetic::Renderer renderer(floor, synthetic::intrinsics(320, 240));
+  synthetic::DronePose a;
+  synthetic::DronePose b;
+  b.p_m = Eigen::Vector3d(0.15, -0.1, 0.85);
+  b.yaw_rad = 0.3;
+  const cv::Mat qa = synthetic::extract(renderer.render(a), synthetic::Detector::kSift, 300).descriptors;
+  const cv::Mat tb = synthetic::extract(renderer.render(b), synthetic::Detector::kSift, 300).descriptors;
+  ASSERT_GT(qa.rows, 50);
+  ASSERT_GT(tb.rows, 50);
+  EXPECT_EQ(bruteForceMatchIsFast(qa, tb, DescriptorFormat::kFloat32), cpuHasAvx2Fma());
+  expectSameAsOpenCv(qa, tb, "sift");
+  for (int nq = 1; nq <= 9; ++nq)
+  {
+    for (int nt = 1; nt <= 9; ++nt)
+    {
+      expectSameAsOpenCv(qa.rowRange(0, nq), tb.rowRange(0, nt),
+                         "sift " + std::to_string(nq) + "x" + std::to_string(nt));
+    }
+  }
+
+  // Ties: rows drawn from a few patterns (many equal distances, duplicate rows), and integers up to
+  // 255 whose squared norms come near the bound 2^22.
+  std::mt19937 rng(5);
+  cv::Mat patterns(6, 128, CV_32F);
+  cv::randu(patterns, 0, 4);
+  patterns.convertTo(patterns, CV_32S);
+  patterns.convertTo(patterns, CV_32F);
+  cv::Mat tq(37, 128, CV_32F);
+  cv::Mat tt(83, 128, CV_32F);
+  for (cv::Mat* m : {&tq, &tt})
+  {
+    for (int r = 0; r < m->rows; ++r)
+    {
+      patterns.row(static_cast<int>(rng() % 6)).copyTo(m->row(r));
+    }
+  }
+  expectSameAsOpenCv(tq, tt, "ties");
+  cv::Mat bq(21, 128, CV_32F);
+  cv::Mat bt(45, 128, CV_32F);
+  cv::randu(bq, 0, 256);
+  cv::randu(bt, 0, 256);
+  bq.convertTo(bq, CV_8U);
+  bt.convertTo(bt, CV_8U);
+  bq.convertTo(bq, CV_32F);
+  bt.convertTo(bt, CV_32F);
+  EXPECT_EQ(bruteForceMatchIsFast(bq, bt, DescriptorFormat::kFloat32), cpuHasAvx2Fma());
+  expectSameAsOpenCv(bq, bt, "large");
+
+  // Rows the fast path cannot take exactly go to cv::BFMatcher: a fractional value, a norm above 2^22.
+  cv::Mat fractional = bq.clone();
+  fractional.at<float>(3, 7) += 0.5F;
+  EXPECT_FALSE(bruteForceMatchIsFast(fractional, bt, DescriptorFormat::kFloat32));
+  expectSameAsOpenCv(fractional, bt, "fractional");
+  const cv::Mat huge(4, 128, CV_32F, cv::Scalar(255.0F));
+  EXPECT_FALSE(bruteForceMatchIsFast(bq, huge, DescriptorFormat::kFloat32));
+  expectSameAsOpenCv(bq, huge, "huge");
 }
 
 }  // namespace
