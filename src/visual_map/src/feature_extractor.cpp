@@ -143,8 +143,31 @@ bool FeatureExtractor::sameInOnePass(cv::Feature2D& detector, const cv::Mat& gre
                                      std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) const
 {
   detector.detectAndCompute(grey, mask, *keypoints, *descriptors);
-  if (keypoints->empty() || static_cast<int>(keypoints->size()) > params_.max_keypoints || descriptors->empty())
+  if (keypoints->empty() || descriptors->empty() || descriptors->rows != static_cast<int>(keypoints->size()))
     return false;
+  if (static_cast<int>(keypoints->size()) > params_.max_keypoints)
+  {
+    // Over the budget (ties at the budget's response): the cut detect() then compute() makes, retainBest
+    // then the first max_keypoints, with each kept keypoint's descriptor row from this pass (the rows are
+    // followed through the cut in class_id, which the comparison of responses does not look at).
+    std::vector<cv::KeyPoint> kept = *keypoints;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      kept[i].class_id = static_cast<int>(i);
+    cv::KeyPointsFilter::retainBest(kept, params_.max_keypoints);
+    if (static_cast<int>(kept.size()) > params_.max_keypoints)
+      kept.resize(params_.max_keypoints);
+    cv::Mat rows(static_cast<int>(kept.size()), descriptors->cols, descriptors->type());
+    for (std::size_t i = 0; i < kept.size(); ++i)
+    {
+      const int row = kept[i].class_id;
+      descriptors->row(row).copyTo(rows.row(static_cast<int>(i)));
+      kept[i].class_id = (*keypoints)[static_cast<std::size_t>(row)].class_id;
+    }
+    *keypoints = std::move(kept);
+    *descriptors = rows;
+  }
+  // compute() on the kept keypoints builds the same scale space (and so the same descriptors) when one of
+  // them is on octave -1; otherwise the caller describes *keypoints again.
   // Octave -1 (the upsampled image) is stored as 255 in the low byte of KeyPoint::octave.
   return std::any_of(keypoints->begin(), keypoints->end(),
                      [](const cv::KeyPoint& k) { return (k.octave & 255) == 255; });

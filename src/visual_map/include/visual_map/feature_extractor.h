@@ -94,10 +94,11 @@ public:
 
 private:
   cv::Mat maskFor(const cv::Size& size) const;
-  // SIFT's keypoints and descriptors from one scale space (detectAndCompute), true when they are what
-  // detect() then compute() give bit for bit: when at least one keypoint lies on the upsampled octave -1
-  // (compute() on given keypoints starts its scale space at octave 0 otherwise) and the budget is not
-  // exceeded (ties). Otherwise *keypoints holds detect()'s keypoints, for compute() to describe.
+  // SIFT's keypoints and descriptors from one scale space (detectAndCompute), cut to the budget as
+  // retainBest() cuts detect()'s keypoints (ties can exceed it) with their rows of descriptors; true when
+  // they are what detect() then compute() give bit for bit: when at least one kept keypoint lies on the
+  // upsampled octave -1 (compute() on given keypoints starts its scale space at octave 0 otherwise).
+  // Otherwise *keypoints holds the kept keypoints, for compute() to describe.
   bool sameInOnePass(cv::Feature2D& detector, const cv::Mat& grey, const cv::Mat& mask,
                      std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) const;
   // The detector for frames of this size: detector_, or for SIFT with a scaled threshold one made for the

@@ -173,12 +173,12 @@ TEST(FeatureExtractor, MaskAndBorderRestrictKeypoints)
     EXPECT_LT(k.pt.x, 161.0f);
 }
 
-// SIFT is extracted in one pass where that gives detect() then compute()'s features bit for bit, and in two
-// otherwise: frames without a keypoint on the upsampled octave (a blurred floor) and budgets cut among ties.
+// SIFT is extracted in one pass where that gives detect() then compute()'s features bit for bit (budgets cut
+// among ties included), and in two otherwise: frames without a keypoint on the upsampled octave (a blurred floor).
 TEST(FeatureExtractor, SiftFeaturesAreThoseOfDetectThenCompute)
 {
-  int without_octave_minus_1 = 0, with_octave_minus_1 = 0;
-  for (const int budget : {300, 20})
+  int without_octave_minus_1 = 0, with_octave_minus_1 = 0, cut_among_ties = 0;
+  for (const int budget : {300, 37})
     for (const double blur : {0.0, 2.5, 6.0})
       for (const cv::Size size : {cv::Size(176, 144), cv::Size(320, 240)})
       {
@@ -200,7 +200,10 @@ TEST(FeatureExtractor, SiftFeaturesAreThoseOfDetectThenCompute)
         sift->detect(grey, kps);
         cv::KeyPointsFilter::retainBest(kps, budget);
         if (static_cast<int>(kps.size()) > budget)
+        {
+          ++cut_among_ties;
           kps.resize(budget);
+        }
         cv::Mat desc;
         if (!kps.empty())
           sift->compute(grey, kps, desc);
@@ -225,6 +228,7 @@ TEST(FeatureExtractor, SiftFeaturesAreThoseOfDetectThenCompute)
       }
   EXPECT_GT(with_octave_minus_1, 0);
   EXPECT_GT(without_octave_minus_1, 0);  // the two-pass case is exercised
+  EXPECT_GT(cut_among_ties, 0);          // and the budget cut among ties in one pass
 }
 
 TEST(FeatureExtractor, BadImagesAreRefusedOrEmpty)
