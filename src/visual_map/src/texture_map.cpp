@@ -240,6 +240,14 @@ FrameSkip TextureMap::insert(const cv::Mat& image, const PinholeCamera& camera, 
     rgb = undist;
     valid = valid_undist;
   }
+  // RGB and the valid mask as one 4-channel image: one warp per tile gives both (the same coordinates and
+  // bilinear weights for every channel, so the same values as two warps).
+  cv::Mat rgbv(image.size(), CV_8UC4);
+  {
+    const cv::Mat parts[] = {rgb, valid};
+    const int from_to[] = {0, 0, 1, 1, 2, 2, 3, 3};
+    cv::mixChannels(parts, 2, &rgbv, 1, from_to, 4);
+  }
 
   const Footprint fp = frameFootprint(pinhole, T_world_camera, params_.floor_z_m);
   if (!fp.ok())
@@ -292,8 +300,8 @@ FrameSkip TextureMap::insert(const cv::Mat& image, const PinholeCamera& camera, 
       cv::eigen2cv(Eigen::Matrix3d(shift * H), Hcv);
       const cv::Size size(x1 - x0 + 1, y1 - y0 + 1);
       cv::Mat patch, mask, wpatch;
-      cv::warpPerspective(rgb, patch, Hcv, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-      cv::warpPerspective(valid, mask, Hcv, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+      cv::warpPerspective(rgbv, patch, Hcv, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      cv::extractChannel(patch, mask, 3);
       if (cv::countNonZero(mask == 255) == 0)
         continue;
       if (!weight.empty())
@@ -302,7 +310,7 @@ FrameSkip TextureMap::insert(const cv::Mat& image, const PinholeCamera& camera, 
       for (int y = 0; y < size.height; ++y)
       {
         const uchar* m = mask.ptr<uchar>(y);
-        const cv::Vec3b* src = patch.ptr<cv::Vec3b>(y);
+        const cv::Vec4b* src = patch.ptr<cv::Vec4b>(y);
         cv::Vec4b* dst = tile.rgba.ptr<cv::Vec4b>(y0 + y) + x0;
         for (int x = 0; x < size.width; ++x)
         {
