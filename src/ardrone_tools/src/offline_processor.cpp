@@ -14,6 +14,7 @@
 #include <fstream>
 #include <functional>
 #include <future>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <queue>
@@ -787,6 +788,21 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     return T->matrix().allFinite();
   };
 
+  bool stop_reading = false;  // --stop-after-rounds reached
+  // --diagnostics: plain CSV for measuring the map's and the fixes' errors against the truth.
+  std::ofstream diag_frames, diag_truth;
+  if (!o.diagnostics_dir.empty())
+  {
+    fs::create_directories(o.diagnostics_dir, ec);
+    diag_frames.open(o.diagnostics_dir + "/frames.csv");
+    diag_truth.open(o.diagnostics_dir + "/truth.csv");
+    diag_frames.precision(10);
+    diag_truth.precision(10);
+    diag_frames << "stamp,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,cov_xx,cov_yy,cov_tt,status,matches,inliers,"
+                   "fix_x,fix_y,fix_yaw,yaw_corrected,fix_cov_xx,fix_cov_yy,fix_cov_tt,inlier_cell_stamp_min,"
+                   "inlier_cell_stamp_max,loop_closure,optimized\n";
+    diag_truth << "stamp,x,y,z,roll,pitch,yaw\n";
+  }
   // The localizer on a frame, against the cells mapped from the earlier frames; a fix is fused at once.
   auto localizeFrame =
       [&](const Extraction& x, const sensor_msgs::Image& img, bool have_pose, const ardrone_ekf::FilterState& state)
@@ -835,6 +851,32 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
         lo = loc->process(x.frame, estimate, &loc_map);  // with the map correction, when on
       }
     }
+    if (diag_frames.is_open())
+    {
+      double smin = std::numeric_limits<double>::quiet_NaN(), smax = smin;
+      for (std::size_t i = 0; i < lo.pair_map_row.size() && i < lo.inlier.size(); ++i)
+      {
+        if (!lo.inlier[i] || lo.status != localizer::Status::kFix)
+          continue;
+        const double st = loc_map.stamp(static_cast<std::size_t>(lo.pair_map_row[i]));
+        if (!(st >= smin))
+          smin = std::isnan(smin) ? st : std::min(smin, st);
+        if (!(st <= smax))
+          smax = std::isnan(smax) ? st : std::max(smax, st);
+      }
+      const Eigen::Matrix3d& C = estimate.covariance;
+      diag_frames << stamp << ',' << estimate.p_map_base_m.x() << ',' << estimate.p_map_base_m.y() << ','
+                  << estimate.p_map_base_m.z() << ',' << estimate.roll_rad << ',' << estimate.pitch_rad << ','
+                  << estimate.yaw_rad << ',' << C(0, 0) << ',' << C(1, 1) << ',' << C(2, 2) << ','
+                  << static_cast<int>(lo.status) << ',' << lo.matches << ',' << lo.inliers << ',' << lo.corrected.x_m
+                  << ',' << lo.corrected.y_m << ',' << lo.corrected.yaw_rad << ',' << (lo.yaw_corrected ? 1 : 0) << ','
+                  << lo.covariance(0, 0) << ',' << lo.covariance(1, 1) << ',' << lo.covariance(2, 2) << ',' << smin
+                  << ',' << smax << ',' << (lo.correction.loop ? 1 : 0) << ',' << (lo.correction.optimized ? 1 : 0)
+                  << '\n';
+    }
+    if (lo.correction.refused)
+      log << "offline_process: map correction at " << stamp << " s refused: a cell would move "
+          << lo.correction.max_cell_move_m << " m\n";
     if (lo.correction.optimized)
       log << "offline_process: map correction at " << stamp << " s: " << lo.correction.cells_moved
           << " cells re-cast, largest move " << lo.correction.max_cell_move_m << " m, chi2 "
@@ -1028,6 +1070,15 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     {
       sum.has_truth = true;
       recordTruth(&series, *p.truth);
+      if (diag_truth.is_open())
+      {
+        const auto& q = p.truth->pose.pose.orientation;
+        double roll = 0.0, pitch = 0.0, yaw = 0.0;
+        tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(roll, pitch, yaw);
+        const auto& tp = p.truth->pose.pose.position;
+        diag_truth << p.truth->header.stamp.toSec() << ',' << tp.x << ',' << tp.y << ',' << tp.z << ',' << roll << ','
+                   << pitch << ',' << yaw << '\n';
+      }
       write(&out_truth, p.stamp_s, p.truth);
     }
     else if (p.status)
@@ -1039,6 +1090,8 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
       if (parseTarget(p.status->data, &k, &m) && m > 0)
       {
         status_total = static_cast<int>(m);
+        if (o.stop_after_rounds > 0 && k > static_cast<double>(o.stop_after_rounds) * m / o.rounds)
+          stop_reading = true;
         if (mapping && o.mapping_rounds > 0 && o.mapping_rounds < o.rounds &&
             k > static_cast<double>(o.mapping_rounds) * m / o.rounds)
         {
@@ -1080,7 +1133,7 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     auto fill = [&]()
     {
       CpuScope c(cpu_read);
-      while (it != view.end() && (ahead.empty() || images_pending < lookahead))
+      while (it != view.end() && !stop_reading && (ahead.empty() || images_pending < lookahead))
       {
         const rosbag::MessageInstance& m = *it;
         auto p = std::make_shared<Pending>();
@@ -1259,6 +1312,15 @@ OfflineSummary runOffline(const OfflineOptions& o, std::ostream& log)
     throw OfflineError(kExitOutput, std::string("writing the maps: ") + e.what());
   }
 
+  if (!o.diagnostics_dir.empty())
+  {
+    std::ofstream cells(o.diagnostics_dir + "/cells.csv");
+    cells.precision(10);
+    cells << "row,stamp,x,y,mapped_x,mapped_y\n";
+    for (std::size_t r = 0; r < loc_map.size(); ++r)
+      cells << r << ',' << loc_map.stamp(r) << ',' << loc_map.positions()[r].x() << ',' << loc_map.positions()[r].y()
+            << ',' << loc_map.mappedPosition(r).x() << ',' << loc_map.mappedPosition(r).y() << '\n';
+  }
   // Metrics against ground truth: round_errors' figures from the series collected above (no pass over a bag).
   bool metrics_ok = true;
   if (sum.has_truth)

@@ -33,6 +33,13 @@ struct OfflineOptions
   std::array<double, 4> initial_pose{{0.0, 0.0, 0.0, 0.0}};  // x, y, z (m), yaw (rad); else truth or ekf.yaml
   bool progress = true;                                      // a progress line on stderr when it is a terminal
   std::string localizer_mode;  // paper or refined ("" = localizer.yaml's mode), as sim.launch localizer_mode:=
+  // When set: DIR/frames.csv (per localizer frame: the estimate, the outcome, the fix), DIR/truth.csv (the
+  // ground truth's pose) and DIR/cells.csv (the localizer's map at the end: each cell's stamp, position and
+  // position as mapped), for measuring the map's and the fixes' errors against the truth.
+  std::string diagnostics_dir;
+  // Stop reading the bag once this many of the `rounds` rounds are flown (0 = read it all): a shorter run
+  // whose mapping round is the same as the whole run's.
+  int stop_after_rounds = 0;
 };
 
 // A run that cannot produce an output: what() is the message, code() the process exit code.

@@ -14,6 +14,7 @@ const char kUsage[] =
     "                       [--localization on|off] [--output-bag FILE] [--rounds N] [--mapping-rounds N]\n"
     "                       [--initial-pose X,Y,Z,YAW] [--threads N] [--reorder-window S] [--extract-only]\n           "
     "            [--no-progress] [--localizer-mode paper|refined]\n"
+    "                       [--diagnostics DIR] [--stop-after-rounds N]\n"
     "Writes DIR/map/ (the live mapper's map directory), DIR/offline_summary.json and, when the bag has\n"
     "/ground_truth/odometry, DIR/metrics.json (round_errors' figures, label 'offline').\n"
     "Exit codes: 0 ok, 1 usage or configuration, 2 no bag, 3 corrupt or truncated bag, 4 no usable\n"
@@ -114,6 +115,10 @@ int main(int argc, char** argv)
       o.progress = false;
     else if (a == "--localizer-mode")
       o.localizer_mode = value();
+    else if (a == "--diagnostics")
+      o.diagnostics_dir = value();
+    else if (a == "--stop-after-rounds")
+      number(&o.stop_after_rounds);
     else if (a == "-h" || a == "--help")
     {
       std::cout << kUsage;
