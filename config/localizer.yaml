@@ -75,6 +75,14 @@ refined_min_spread_m: 0.1
 # gym, 3 rounds offline, refined: 5 s gave 6.2 / 6.6 / 6.7 cm instead of 6.7 / 7.1 / 7.1 with mapping from
 # 0.5 m, 3.3 / 3.2 / 3.2 instead of 3.2 with mapping from 0.7 m; 10 and 20 s the same as 5).
 refined_min_cell_age_s: 10.0
+# Floor of the yaw sigma of a refined fix on cells younger than refined_min_cell_age_s (the fallback when the
+# old cells alone gave none: tracking against the map being built; rad). Those cells carry the estimate's own
+# yaw of a few frames before, so their yaw is visual odometry's; with the 0.005 floor on every frame the yaw
+# walks while mapping (concrete: -10 to -24 mrad on the right lobe, which the map keeps). 0 = such fixes give
+# x, y only (the gyro alone then drifts +36 mrad in 20 s on concrete: 10 cm RMS). Default: 0.005, as
+# min_sigma_yaw_rad (11 rounds offline, 320x240, refined: 0.01 takes concrete from 4.6 to 3.8 cm but gym
+# from 2.8 to 4.0 cm; localizer README, "The paper's section 4.3 experiment").
+refined_fresh_sigma_yaw_rad: 0.005
 
 # ---- Covariance of a fix ---------------------------------------------------------------------------------
 # Floors of the published standard deviations (the fit does not see the map's own error), in m and rad,
@@ -140,6 +148,12 @@ map_correction:
   # Loop edges carry the fix's yaw; false: x, y only (the positions along a loop closure constrain the
   # yaw). Default: false.
   loop_yaw: false
+  # An optimization that would move any cell further than this is refused (m): the graph goes back to the
+  # poses the cells are placed with and drops the loop edges added since the last applied optimization. The
+  # accepted corrections of the shipped flights move cells 0.07 m at most (a 12 m loop drifting 2 mrad/s in
+  # the gtest: 0.12 m); with refined_fresh_sigma_yaw_rad 0.01 an end-of-round loop closure on the gym floor
+  # asked for 0.17-0.23 m and bent a lobe 10-16 cm away from the truth. 0 = off. Default: 0.15.
+  max_cell_move_m: 0.15
 
 # ---- Node ----------------------------------------------------------------------------------------------------
 # Frame of the fixes and of the feature cells, and the drone's body frame. Defaults: map, base_link.

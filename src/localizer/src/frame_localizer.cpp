@@ -136,6 +136,10 @@ void declareParams(ardrone_common::ParamSchema& s, LocalizerParams& p, std::stri
       .unit("s")
       .min(0.0)
       .doc("refined: try cells mapped this long before the frame first (loop closure); 0 = off");
+  s.add("refined_fresh_sigma_yaw_rad", p.refined_fresh_sigma_yaw_rad)
+      .unit("rad")
+      .min(0.0)
+      .doc("refined: yaw sigma floor of fixes on cells younger than refined_min_cell_age_s; 0 = no yaw");
   s.add("min_sigma_xy_m", p.min_sigma_xy_m).unit("m").above(0.0).doc("floor of the fix's sigma x, y");
   s.add("min_sigma_yaw_rad", p.min_sigma_yaw_rad).unit("rad").above(0.0).doc("floor of the fix's sigma yaw");
   s.add("paper_sigma_yaw_rad", p.paper_sigma_yaw_rad).unit("rad").above(0.0).doc("paper mode's yaw sigma");
@@ -518,7 +522,10 @@ LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& e
       return old_cells;
     }
   }
-  if (tracking(cast, map, estimate, margin, &out, std::numeric_limits<double>::infinity()))
+  const double fresh_sigma_yaw = params_.mode == Mode::kRefined && params_.refined_min_cell_age_s > 0.0
+                                     ? params_.refined_fresh_sigma_yaw_rad
+                                     : -1.0;
+  if (tracking(cast, map, estimate, margin, &out, std::numeric_limits<double>::infinity(), fresh_sigma_yaw))
   {
     failures_ = 0;
     return out;
@@ -527,7 +534,8 @@ LocalizationOutcome Localizer::process(const Frame& frame, const PoseEstimate& e
 }
 
 bool Localizer::tracking(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate,
-                         double /*margin_m*/, LocalizationOutcome* out, double mapped_before_s)
+                         double /*margin_m*/, LocalizationOutcome* out, double mapped_before_s,
+                         double min_sigma_yaw_rad)
 {
   (void)estimate;
   auto t0 = Clock::now();
@@ -694,14 +702,17 @@ bool Localizer::tracking(const FloorFeatures& cast, const FeatureMap& map, const
         return false;
       }
       Eigen::Matrix3d cov = rigidFitCovariance(out->pairs, refit, k, p_est);
-      if (spread >= params_.refined_min_spread_m)
+      // The yaw sigma's floor: min_sigma_yaw_rad, or the caller's (fresh cells; 0 = no yaw).
+      const double sigma_yaw_floor = min_sigma_yaw_rad < 0.0 ? params_.min_sigma_yaw_rad : min_sigma_yaw_rad;
+      if (spread >= params_.refined_min_spread_m && sigma_yaw_floor > 0.0)
       {
         applyRigid(k, out);
-        cov(2, 2) = std::max(cov(2, 2), params_.min_sigma_yaw_rad * params_.min_sigma_yaw_rad);
+        cov(2, 2) = std::max(cov(2, 2), sigma_yaw_floor * sigma_yaw_floor);
       }
       else
       {
-        // Too compact for a trustworthy rotation: translation of the refit centroid only.
+        // Too compact for a trustworthy rotation, or a yaw not to be taken: translation of the refit
+        // centroid only.
         const Eigen::Vector2d t = k.centre_to_m - k.centre_from_m;
         out->corrected.x_m = p_est.x() + t.x();
         out->corrected.y_m = p_est.y() + t.y();

@@ -104,6 +104,10 @@ void declareParams(ardrone_common::ParamSchema& s, MapCorrectionParams& p)
   s.add("map_correction/max_nodes", p.max_nodes).min(2).doc("graph frozen beyond this many frames");
   s.add("map_correction/tracking_edges", p.tracking_edges).doc("fixes on recent cells as graph edges too");
   s.add("map_correction/loop_yaw", p.loop_yaw).doc("loop edges use the fix's yaw (else x, y only)");
+  s.add("map_correction/max_cell_move_m", p.max_cell_move_m)
+      .unit("m")
+      .min(0.0)
+      .doc("an optimization moving a cell further is refused; 0 = off");
 }
 
 void MapCorrectionParams::validate() const
@@ -132,6 +136,8 @@ void MapCorrector::reset()
   last_optimize_s_ = -1e300;
   loop_edges_ = 0;
   optimizations_ = 0;
+  refused_ = 0;
+  edges_applied_ = 0;
 }
 
 int MapCorrector::nodeAt(double stamp_s) const
@@ -322,6 +328,7 @@ MapCorrectionStep MapCorrector::observe(double stamp_s, const PoseEstimate& esti
           }
           else
           {
+            e.loop = true;
             edges_.push_back(e);
             ++loop_edges_;
             step.loop = true;
@@ -342,6 +349,7 @@ MapCorrectionStep MapCorrector::observe(double stamp_s, const PoseEstimate& esti
   {
     const MapCorrectionStep o = optimizeAndApply(map);
     step.optimized = o.optimized;
+    step.refused = o.refused;
     step.cells_moved = o.cells_moved;
     step.max_cell_move_m = o.max_cell_move_m;
     step.chi2_before = o.chi2_before;
@@ -465,8 +473,6 @@ MapCorrectionStep MapCorrector::optimizeAndApply(FeatureMap* map)
     }
   }
   step.chi2_after = current;
-  ++optimizations_;
-  step.optimized = true;
 
   // Re-cast every node's cells with its corrected pose: the rigid motion from the pose it was mapped
   // with to the graph's.
@@ -486,6 +492,32 @@ MapCorrectionStep MapCorrector::optimizeAndApply(FeatureMap* map)
     rows.push_back(static_cast<int>(row));
     positions.push_back(p);
   }
+  if (params_.max_cell_move_m > 0.0 && step.max_cell_move_m > params_.max_cell_move_m)
+  {
+    // Refused: back to the poses the cells are placed with, without the loop edges since the last
+    // applied optimization (the ones that asked for it).
+    for (Node& node : nodes_)
+    {
+      node.x = node.applied;
+    }
+    std::vector<Edge> kept;
+    kept.reserve(edges_.size());
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+    {
+      if (i < edges_applied_ || !edges_[i].loop)
+      {
+        kept.push_back(edges_[i]);
+      }
+    }
+    edges_.swap(kept);
+    edges_applied_ = edges_.size();
+    ++refused_;
+    step.refused = true;
+    return step;
+  }
+  ++optimizations_;
+  step.optimized = true;
+  edges_applied_ = edges_.size();
   step.cells_moved = map->move(rows, positions);
   for (Node& node : nodes_)
   {

@@ -93,6 +93,12 @@ struct LocalizerParams
   // the whole window is tried. Fixes against cells a few frames old only confirm the estimate's
   // own drift; older cells (an earlier pass over the same floor) correct it. 0 = off.
   double refined_min_cell_age_s = 10.0;
+  // kRefined: floor of the yaw sigma of a fix on cells younger than refined_min_cell_age_s (the
+  // fallback when the old cells alone gave none: tracking against the map being built; rad). Those
+  // cells carry the estimate's own yaw of a few frames before, so their yaw is visual odometry's.
+  // 0 = such fixes give x, y only (the centroid's translation). Fixes on old cells and the
+  // localizing rounds keep min_sigma_yaw_rad.
+  double refined_fresh_sigma_yaw_rad = 0.005;
 
   // Covariance floors of a fix (the inlier spread does not see the map's own error), and
   // kPaper's yaw sigma when it corrects yaw.
@@ -290,7 +296,7 @@ private:
   class WholeMapIndex;
 
   bool tracking(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate, double margin_m,
-                LocalizationOutcome* out, double mapped_before_s);
+                LocalizationOutcome* out, double mapped_before_s, double min_sigma_yaw_rad = -1.0);
   bool relocalize(const FloorFeatures& cast, const FeatureMap& map, const PoseEstimate& estimate, double stamp_s,
                   LocalizationOutcome* out);
   void applyRigid(const RigidTransform2d& T, LocalizationOutcome* out) const;

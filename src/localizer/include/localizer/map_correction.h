@@ -42,6 +42,11 @@ public:
   {
     return optimizations_;
   }
+  // Optimizations refused by max_cell_move_m.
+  std::size_t refusedOptimizations() const
+  {
+    return refused_;
+  }
   bool frozen() const
   {
     return frozen_;
@@ -65,6 +70,7 @@ private:
     Eigen::Vector3d z = Eigen::Vector3d::Zero();  // pose of `to` in the frame of `from`
     Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
     bool robust = false;
+    bool loop = false;  // a loop closure's edge (dropped when its optimization is refused)
   };
 
   double chi2() const;
@@ -83,6 +89,8 @@ private:
   Eigen::Vector3d last_out_ = Eigen::Vector3d::Zero();  // expected EKF pose after the last node's fix
   std::size_t loop_edges_ = 0;
   std::size_t optimizations_ = 0;
+  std::size_t refused_ = 0;
+  std::size_t edges_applied_ = 0;  // edges_.size() at the last applied optimization
 };
 
 }  // namespace localizer

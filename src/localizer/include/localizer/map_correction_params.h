@@ -38,6 +38,13 @@ struct MapCorrectionParams
   // Loop edges carry the fix's yaw; off, only its x, y (a yaw from a footprint that overlaps the old
   // cells only in part is poor; the positions along a loop closure constrain the yaw anyway).
   bool loop_yaw = false;
+  // An optimization that would move any cell further than this (m) is refused: the graph goes back to
+  // the poses its cells are placed with and the loop edges added since the last applied optimization
+  // are dropped. With a 10 mrad yaw floor on fresh-cell fixes, the end-of-round loop closures on the
+  // gym floor asked to move a lobe's cells by 0.17-0.23 m (the map's own error was 1-2 cm there); the
+  // shipped flights' accepted corrections move cells 0.07 m at most, the gtest's 12 m drift loop 0.12 m.
+  // 0 = off.
+  double max_cell_move_m = 0.15;
 
   void validate() const;  // throws ardrone_common::ParamError naming the first bad value
 };
@@ -52,6 +59,7 @@ struct MapCorrectionStep
   bool loop = false;          // the frame's fix was a loop closure (edge added)
   bool loop_refused = false;  // a loop closure refused by the gate
   bool optimized = false;     // the graph was optimized and the map moved
+  bool refused = false;       // an optimization would have moved a cell beyond max_cell_move_m: not applied
   std::size_t cells_moved = 0;
   double max_cell_move_m = 0.0;
   double chi2_before = 0.0;  // of the graph, before and after the optimization

@@ -439,6 +439,70 @@ TEST_F(SmallMap, OldCellsWinOverRecentOnesWhenAsked)
   EXPECT_NEAR(r.corrected.y_m, t.p_m.y(), 0.01);
 }
 
+// refined_fresh_sigma_yaw_rad: a fix on cells mapped less than refined_min_cell_age_s before the frame
+// (tracking against the map being built) gets that yaw sigma floor, or no yaw at all with 0; the same
+// frame on old cells keeps min_sigma_yaw_rad.
+TEST_F(SmallMap, FixesOnFreshCellsGetTheirOwnYawSigma)
+{
+  const DronePose t = truth();
+  const Frame frame = synthetic::toFrame(synthetic::extract(renderer_->render(t), Detector::kSift), 100.0);
+  DronePose e = t;
+  e.p_m.x() += 0.04;
+  e.yaw_rad += deg(1.0);
+  const PoseEstimate estimate = synthetic::estimateFrom(e, 0.05, 0.02);
+  std::string why;
+  auto mapStamped = [&](double stamp_s)
+  {
+    FeatureMap map;
+    std::vector<Eigen::Vector2i> cells;
+    std::vector<Eigen::Vector2d> positions;
+    std::vector<float> responses;
+    for (std::size_t i = 0; i < sift_map_->size(); ++i)
+    {
+      cells.emplace_back(static_cast<int>(i), 0);
+      positions.push_back(sift_map_->positions()[i]);
+      responses.push_back(1.0F);
+    }
+    EXPECT_TRUE(map.upsert(DescriptorFormat::kFloat32, sift_map_->cellSize(), cells, positions, responses,
+                           sift_map_->descriptors(), &why, stamp_s))
+        << why;
+    return map;
+  };
+  const FeatureMap fresh = mapStamped(99.5);
+  const FeatureMap old = mapStamped(50.0);
+  auto run = [&](double fresh_sigma, const FeatureMap& map)
+  {
+    LocalizerParams p = paramsFor(Mode::kRefined);
+    p.refined_min_cell_age_s = 10.0;
+    p.refined_fresh_sigma_yaw_rad = fresh_sigma;
+    Localizer loc(p);
+    EXPECT_TRUE(loc.setCamera(synthetic::intrinsics(176, 144), visual_map::defaultBottomCameraMount(), &why));
+    return loc.process(frame, estimate, map);
+  };
+  // Fresh cells, sigma floor 0.02 rad: the yaw corrected, with at least that sigma.
+  const LocalizationOutcome wide = run(0.02, fresh);
+  ASSERT_TRUE(wide.fix()) << wide.message;
+  EXPECT_TRUE(wide.yaw_corrected);
+  EXPECT_NEAR(angleDiff(wide.corrected.yaw_rad, t.yaw_rad), 0.0, deg(0.3));
+  EXPECT_GE(wide.covariance(2, 2), 0.02 * 0.02 - 1e-12);
+  // Fresh cells, 0: x, y only, the yaw unmeasured; the position still near the truth (the 1 deg yaw
+  // error turns the footprint about its centre, not the drone away from it).
+  const LocalizationOutcome none = run(0.0, fresh);
+  ASSERT_TRUE(none.fix()) << none.message;
+  EXPECT_FALSE(none.yaw_corrected);
+  EXPECT_EQ(none.corrected.yaw_rad, estimate.yaw_rad);
+  EXPECT_EQ(none.covariance(2, 2), kUnmeasuredVariance);
+  EXPECT_NEAR(none.corrected.x_m, t.p_m.x(), 0.02);
+  EXPECT_NEAR(none.corrected.y_m, t.p_m.y(), 0.02);
+  // Old cells: the fresh floor does not apply; the yaw sigma is the fit's, floored at min_sigma_yaw_rad.
+  const LocalizationOutcome on_old = run(0.0, old);
+  ASSERT_TRUE(on_old.fix()) << on_old.message;
+  EXPECT_TRUE(on_old.yaw_corrected);
+  EXPECT_NEAR(angleDiff(on_old.corrected.yaw_rad, t.yaw_rad), 0.0, deg(0.3));
+  EXPECT_LT(on_old.covariance(2, 2), 0.02 * 0.02);
+  EXPECT_GE(on_old.covariance(2, 2), std::pow(paramsFor(Mode::kRefined).min_sigma_yaw_rad, 2) - 1e-12);
+}
+
 TEST_F(SmallMap, BadInputGivesAClearStatusAndNoFix)
 {
   const DronePose t = truth();

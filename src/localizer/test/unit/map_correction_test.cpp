@@ -41,6 +41,7 @@ struct Truth
   std::size_t loops = 0;
   std::size_t refused = 0;
   std::size_t optimizations = 0;
+  std::size_t refused_optimizations = 0;
   std::vector<Eigen::Vector2d> positions_after;
 };
 
@@ -194,6 +195,7 @@ Truth fly(const Flight& f, MapCorrectionParams params = MapCorrectionParams())
   t.rms_before_m = std::sqrt(before / static_cast<double>(map.size()));
   t.rms_after_m = std::sqrt(after / static_cast<double>(map.size()));
   t.optimizations = corrector.optimizations();
+  t.refused_optimizations = corrector.refusedOptimizations();
   return t;
 }
 
@@ -210,8 +212,10 @@ TEST(MapCorrection, LoopClosureCorrectsTheYawDriftOfTheMap)
   EXPECT_GT(t.rms_before_m, 0.04);
   EXPECT_LT(t.rms_after_m, 0.3 * t.rms_before_m);
   EXPECT_LT(t.rms_after_m, 0.015);
-  std::printf("map RMS error: %.1f mm as mapped, %.1f mm corrected (%zu loop closures, %zu optimizations)\n",
-              1e3 * t.rms_before_m, 1e3 * t.rms_after_m, t.loops, t.optimizations);
+  std::printf(
+      "map RMS error: %.1f mm as mapped, %.1f mm corrected (%zu loop closures, %zu optimizations, "
+      "largest move %.1f mm)\n",
+      1e3 * t.rms_before_m, 1e3 * t.rms_after_m, t.loops, t.optimizations, 1e3 * t.max_move_m);
   // The default, x, y only: the 1 m of closure along one side constrains the yaw less.
   Flight xy;
   xy.loop_yaw = false;
@@ -250,6 +254,26 @@ TEST(MapCorrection, AnOutlierLoopClosureDoesNotWreckTheMap)
   EXPECT_NEAR(gated.rms_after_m, ref.rms_after_m, 1e-3);
   std::printf("one 0.3 m outlier: %.1f mm (clean %.1f mm); 1 m outlier refused: %.1f mm\n", 1e3 * bad.rms_after_m,
               1e3 * ref.rms_after_m, 1e3 * gated.rms_after_m);
+}
+
+// max_cell_move_m: an optimization asking to move a cell further is refused and the map stays as
+// mapped; above the largest move (115 mm here) the same flight is corrected as by default.
+TEST(MapCorrection, AnOptimizationMovingCellsTooFarIsRefused)
+{
+  Flight f;
+  MapCorrectionParams tight;
+  tight.loop_yaw = true;
+  tight.max_cell_move_m = 0.05;
+  const Truth t = fly(f, tight);
+  EXPECT_GT(t.loops, 30u);
+  EXPECT_GE(t.refused_optimizations, 1u);
+  EXPECT_EQ(t.optimizations, 0u);
+  EXPECT_DOUBLE_EQ(t.rms_after_m, t.rms_before_m);
+  MapCorrectionParams loose = tight;
+  loose.max_cell_move_m = 0.2;
+  const Truth u = fly(f, loose);
+  EXPECT_EQ(u.refused_optimizations, 0u);
+  EXPECT_LT(u.rms_after_m, 0.015);
 }
 
 TEST(MapCorrection, ParametersAreValidated)
