@@ -80,6 +80,13 @@ target_link_libraries(offline_process ${PROJECT_NAME}_offline)
 target_compile_options(offline_process PRIVATE ${OUR_WARNINGS})
 target_compile_definitions(offline_process PRIVATE ARDRONE_TOOLS_CONFIG_DIR="${ARDRONE_TOOLS_SUITE_ROOT}/config")
 
+# What `make demo` runs, as one target (scripts/build --demo builds it; one make goal, so that both cores stay
+# busy across packages: catkin_make's top-level Makefile builds several goals one after the other):
+# sim.launch's nodes, the simulator's floor textures, the messages for the Python tools, offline_process.
+add_custom_target(ardrone_demo)
+add_dependencies(ardrone_demo ardrone_msgs_generate_messages ardrone_sim_worlds ardrone_sim_node ardrone_ekf_node
+  autopilot_node feature_extractor visual_map_node localizer_node offline_process)
+
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
