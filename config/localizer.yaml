@@ -152,7 +152,8 @@ map_correction:
   # poses the cells are placed with and drops the loop edges added since the last applied optimization. The
   # accepted corrections of the shipped flights move cells 0.07 m at most (a 12 m loop drifting 2 mrad/s in
   # the gtest: 0.12 m); with refined_fresh_sigma_yaw_rad 0.01 an end-of-round loop closure on the gym floor
-  # asked for 0.17-0.23 m and bent a lobe 10-16 cm away from the truth. 0 = off. Default: 0.15.
+  # asked for 0.17-0.23 m and bent a lobe 10-16 cm away from the truth; with the defaults, a 3-round gym flight's
+  # end-of-round closure asked for 0.43 m (round 2: 17.0 cm RMS; refused: 4.7 cm). 0 = off. Default: 0.15.
   max_cell_move_m: 0.15
 
 # ---- Node ----------------------------------------------------------------------------------------------------
