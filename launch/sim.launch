@@ -117,6 +117,8 @@
       <arg name="images" value="$(arg images)"/>
       <arg name="compression" value="$(arg compression)"/>
       <arg name="timeout_s" value="$(arg timeout_s)"/>
+      <!-- The flight starts once the EKF, too, is connected to its inputs. -->
+      <arg name="ready_nodes" value="$(eval '[/ardrone_ekf]' if ekf else '[]')"/>
     </include>
   </group>
   <!-- Without a recording the same supervisor still starts the flight and ends the launch. -->

@@ -13,6 +13,7 @@
   <arg name="compression" default="lz4" doc="none, lz4 or bz2"/>
   <arg name="ready_topics" default="[/ground_truth/odometry, /ardrone/imu, /ardrone/velocity, /ardrone/sonar]"
        doc="the flight starts once the recorder is connected to these ([] = at once); RESULTS/run_summary.json's recording says whether each was recorded from before the take-off"/>
+  <arg name="ready_nodes" default="[]" doc="and once these nodes (the EKF) are connected to the ready topics they subscribe to"/>
   <arg name="watch_node" default="/autopilot" doc="end the run if this node dies ('' = no watch)"/>
   <arg name="timeout_s" default="0.0" doc="wall-clock limit of the run, s (0 = none)"/>
   <arg name="required" default="true" doc="the launch ends when the supervisor exits"/>
@@ -35,5 +36,6 @@
     </rosparam>
     <rosparam param="extra_topics" if="$(arg images)">[/ardrone/bottom/image_raw]</rosparam>
     <rosparam param="ready_topics" subst_value="true">$(arg ready_topics)</rosparam>
+    <rosparam param="ready_nodes" subst_value="true">$(arg ready_nodes)</rosparam>
   </node>
 </launch>

@@ -12,6 +12,9 @@ Private parameters (all checked; unknown ones are warned about):
                           machine the connections come up seconds later, and a flight started
                           earlier is recorded without its start); the summary's "recording" says
                           whether each was recorded from before the take-off
+  ~ready_nodes (list)     and once each of these nodes (the EKF) is connected to every ready topic
+                          it subscribes to: a filter that starts after the take-off starts "at rest"
+                          on a moving drone, and is not the one its bag replays
   ~compression (str)      none | lz4 | bz2
   ~done_topic (str)       std_msgs/Bool, latched (true = flown as planned)
   ~start_topic (str)      std_msgs/Empty, latched, published when the recorder is ready
@@ -52,6 +55,7 @@ PARAMS = {
     "topics": (list, []),
     "extra_topics": (list, []),
     "ready_topics": (list, []),
+    "ready_nodes": (list, []),
     "compression": (str, "lz4"),
     "done_topic": (str, "/autopilot/done"),
     "start_topic": (str, "/autopilot/start"),
@@ -148,7 +152,7 @@ def read_params():
         if not isinstance(value, kind) or isinstance(value, bool) != (kind is bool):
             raise ValueError("parameter ~%s must be a %s, got %r" % (name, kind.__name__, value))
         values[name] = value
-    for name in ("topics", "extra_topics", "ready_topics"):
+    for name in ("topics", "extra_topics", "ready_topics", "ready_nodes"):
         if not all(isinstance(t, str) and t for t in values[name]):
             raise ValueError("parameter ~%s must be a list of topic names" % name)
     if values["compression"] not in ("none", "lz4", "bz2"):
@@ -207,22 +211,34 @@ class RunSupervisor(object):
         # recorder is stopped here, in order, and never killed half-way through a write.
         self.recorder = subprocess.Popen(cmd, start_new_session=True)
 
-    def recorder_listening(self):
+    def connected(self, node, topics):
+        """Whether `node` has a connected inbound link on each of `topics` (its bus info)."""
+        if not topics:
+            return True
+        try:
+            links = connected_inputs(self.master.lookupNode(node), rospy.get_name())
+        except (rosgraph.MasterError, OSError) as e:
+            rospy.logwarn_throttle(5.0, "run_supervisor: cannot read %s's connections: %s", node, e)
+            return False
+        return all(t in links for t in topics)
+
+    def ready(self):
+        """The recorder (when recording) and every ~ready_nodes node are connected to the ready topics."""
         try:
             _, subscribers, _ = self.master.getSystemState()
         except (rosgraph.MasterError, OSError):
             return False
         subs = {topic: nodes for topic, nodes in subscribers}
-        if not all(self.recorder_name in subs.get(t, []) for t in self.p["ready_topics"]):
-            return False
-        if not self.p["ready_topics"]:
-            return True
-        try:
-            connected = connected_inputs(self.master.lookupNode(self.recorder_name), rospy.get_name())
-        except (rosgraph.MasterError, OSError) as e:
-            rospy.logwarn_throttle(5.0, "run_supervisor: cannot read the recorder's connections: %s", e)
-            return False
-        return all(t in connected for t in self.p["ready_topics"])
+        if self.recorder is not None:
+            if not all(self.recorder_name in subs.get(t, []) for t in self.p["ready_topics"]):
+                return False
+            if not self.connected(self.recorder_name, self.p["ready_topics"]):
+                return False
+        for node in self.p["ready_nodes"]:
+            wanted = [t for t in self.p["ready_topics"] if node in subs.get(t, [])]
+            if not wanted or not self.connected(node, wanted):
+                return False
+        return True
 
     def node_alive(self, name):
         try:
@@ -236,7 +252,7 @@ class RunSupervisor(object):
         while not rospy.is_shutdown() and time.time() < deadline:
             if self.recorder is not None and self.recorder.poll() is not None:
                 raise RuntimeError("rosbag record exited early with code %d" % self.recorder.returncode)
-            if self.recorder is None or self.recorder_listening():
+            if self.ready():
                 return True
             time.sleep(0.1)
         return False
@@ -302,8 +318,9 @@ class RunSupervisor(object):
         if self.p["bag"]:
             self.start_recorder()
         if not self.wait_until_ready():
-            rospy.logwarn("run_supervisor: the recorder is not subscribed to %s after %.0f s; starting anyway",
-                          ", ".join(self.p["ready_topics"]), self.p["ready_timeout_s"])
+            rospy.logwarn("run_supervisor: the recorder or %s not connected to %s after %.0f s; starting anyway",
+                          ", ".join(self.p["ready_nodes"]) or "no node", ", ".join(self.p["ready_topics"]),
+                          self.p["ready_timeout_s"])
         self.start_pub.publish(Empty())
         rospy.loginfo("run_supervisor: flight may start")
         seen_node = False
