@@ -269,14 +269,14 @@ std::vector<DescriptorMatch> bruteForceMatchOpenCv(const cv::Mat& query, const c
 
 bool bruteForceMatchIsFast(const cv::Mat& query, const cv::Mat& train, DescriptorFormat format)
 {
+  if (query.empty() || train.empty() || !fastShape(query, train, format))
+  {
+    return false;
+  }
 #ifdef LOCALIZER_MATCH_AVX2
   std::vector<float> norms;
-  return fastShape(query, train, format) && !query.empty() && !train.empty() && exactSquaredNormsAvx2(query, &norms) &&
-         exactSquaredNormsAvx2(train, &norms);
+  return exactSquaredNormsAvx2(query, &norms) && exactSquaredNormsAvx2(train, &norms);
 #else
-  (void)query;
-  (void)train;
-  (void)format;
   return false;
 #endif
 }
