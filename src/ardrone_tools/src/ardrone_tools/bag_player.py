@@ -58,7 +58,6 @@ import rosgraph
 import rospy
 import rosservice
 from ardrone_msgs.srv import SetPose, SetPoseRequest
-from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from roslib.packages import find_node
 
@@ -203,31 +202,6 @@ def played_counts(path, topics, start_offset_s):
     return counts
 
 
-class ReceivedCounts(object):
-    """The "received" value of each diagnostics status, by status name (the EKF reports one status
-    per input)."""
-
-    def __init__(self, topic):
-        self.received = {}
-        self.lock = threading.Lock()
-        rospy.Subscriber(topic, DiagnosticArray, self.on_diagnostics, queue_size=20)
-
-    def on_diagnostics(self, msg):
-        for status in msg.status:
-            for kv in status.values:
-                if kv.key == "received":
-                    try:
-                        value = int(float(kv.value))
-                    except ValueError:
-                        continue
-                    with self.lock:
-                        self.received[status.name] = value
-
-    def get(self, name):
-        with self.lock:
-            return self.received.get(name)
-
-
 def delivery_shortfall(played, received):
     """{topic: {played, received, missing}} and the total missing, from the bag's counts and the
     subscribers' (None: the status never reported; counted as all missing)."""
@@ -278,7 +252,6 @@ class BagPlayer(object):
         self.recorder_name = rospy.get_namespace().rstrip("/") + "/" + rospy.get_name().split("/")[-1] + "_recorder"
         # What the replayed stack lost (frames dropped, sensor messages missing), as in run_summary.json.
         self.pipeline = PipelineMonitor("/diagnostics")
-        self.received = ReceivedCounts("/diagnostics") if params["delivery_checks"] else None
 
     def write_summary(self):
         write_json(self.summary, os.path.join(self.results, "bag_summary.json"))
@@ -405,7 +378,7 @@ class BagPlayer(object):
                                self.p["start"])
         deadline = time.time() + self.p["delivery_timeout_s"]
         while True:
-            received = {t: self.received.get(statuses[t]) for t in played}
+            received = {t: self.pipeline.received.get(statuses[t]) for t in played}
             detail, missing = delivery_shortfall(played, received)
             if missing == 0 or time.time() > deadline or rospy.is_shutdown():
                 break

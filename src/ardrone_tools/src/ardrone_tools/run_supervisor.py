@@ -82,10 +82,12 @@ def pipeline_section(reports):
 
 class PipelineMonitor(object):
     """Collects the pipeline keys from a diagnostics topic: {status name: {key: int}}, the last
-    values each status reported. Used by this supervisor and by bag_player."""
+    values each status reported, and each status's last "received" count (the EKF's per input). Used
+    by this supervisor and by bag_player."""
 
     def __init__(self, topic):
         self.reports = {}
+        self.received = {}
         if topic:
             rospy.Subscriber(topic, DiagnosticArray, self.on_diagnostics, queue_size=20)
 
@@ -93,6 +95,11 @@ class PipelineMonitor(object):
         for status in msg.status:
             values = {}
             for kv in status.values:
+                if kv.key == "received":
+                    try:
+                        self.received[status.name] = int(float(kv.value))
+                    except ValueError:
+                        pass
                 if kv.key in PIPELINE_KEYS:
                     try:
                         values[kv.key] = int(float(kv.value))
